@@ -7,9 +7,10 @@ FRONTEND := frontend
 NODE_STAMP := $(FRONTEND)/node_modules/.installed
 EDITOR := $(FRONTEND)/dist/index.html
 EDITOR_SOURCES := $(shell find $(FRONTEND)/src $(FRONTEND)/public $(FRONTEND)/scripts -type f 2>/dev/null) \
-	$(FRONTEND)/index.html $(FRONTEND)/vite.config.ts $(FRONTEND)/tsconfig.json shared-schema/topology.schema.json
+	$(FRONTEND)/index.html $(FRONTEND)/vite.config.ts $(FRONTEND)/tsconfig.json shared-schema/topology.schema.json \
+	shared-schema/openapi.json
 
-.PHONY: run demo test lint typecheck unit e2e frontend-check editor chromium bench load setup clean
+.PHONY: run demo test lint typecheck unit e2e frontend-check editor chromium bench load setup clean openapi
 
 setup: $(STAMP)
 
@@ -44,6 +45,12 @@ lint: setup
 
 typecheck: setup
 	$(BIN)/mypy
+
+# The service's OpenAPI spec, committed, and the editor's API types generated from it (tests fail
+# when either is stale: tests/api/test_endpoints.py, npm run check:types).
+openapi: setup $(NODE_STAMP)
+	$(BIN)/gearspace openapi -o shared-schema/openapi.json
+	cd $(FRONTEND) && npm run gen:api
 
 frontend-check: $(NODE_STAMP)
 	cd $(FRONTEND) && npm run check:types && npm run lint && npm run typecheck && npm test

@@ -39,11 +39,15 @@ from typing import Any
 import sympy
 from sympy.core.cache import clear_cache
 
-import gearspace
-from cases import chain, eight_speed_all_slipping, example, ten_speed_all_slipping
-from reference import STEP_TWO, reference, step_one
-
 HERE = Path(__file__).resolve().parent
+# The drivetrains and the reference implementation are the tests' (tests/cases.py, tests/reference.py).
+sys.path.insert(0, str(HERE.parent))
+
+from tests.cases import chain, eight_speed_all_slipping, example, ten_speed_all_slipping  # noqa: E402
+from tests.reference import STEP_TWO, reference, step_one  # noqa: E402
+
+import gearspace  # noqa: E402
+
 RESULTS = HERE / "results" / "latest.md"
 
 SYMBOLIC_CHAIN = (5, 11, 21, 51, 101)

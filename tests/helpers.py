@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 from pathlib import Path
 from typing import Any
 
@@ -10,6 +11,10 @@ import sympy as sp
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "shared-schema" / "examples"
+
+
+def load_json(path: Path) -> Any:
+    return json.loads(path.read_text(encoding="utf-8"))
 
 
 def assert_same(actual: sp.MatrixBase, expected: sp.MatrixBase) -> None:

@@ -393,6 +393,8 @@ def test_torque_and_sensor_helpers_are_valid() -> None:
 
 
 def test_every_code_has_a_test() -> None:
-    # Every code is asserted by a test above (through only_error / warnings_of / an assert).
+    # Every code is asserted by a test above (through only_error / warnings_of / an assert), but the two only the
+    # service gives (too_many_components, checks_incomplete): tests/api/test_error_codes.py provokes those, and
+    # every code again, through the API.
     tested = set(re.findall(r"Code\.([A-Z_]+)", Path(__file__).read_text()))
-    assert {c.name for c in Code} - tested == set()
+    assert {c.name for c in Code} - tested == {"TOO_MANY_COMPONENTS", "CHECKS_INCOMPLETE"}

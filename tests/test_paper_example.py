@@ -1,4 +1,4 @@
-"""The paper's section 5 example (Fig. 3), symbolically and exactly, with the errata of DESIGN.md."""
+"""The paper's section 5 example (Fig. 3), symbolically and exactly, with the errata in docs/engine.md."""
 
 from __future__ import annotations
 
@@ -98,7 +98,7 @@ def test_dynamics_eq46_with_erratum(model: gearspace.Model) -> None:
     r = z_ip / z_is
     eq46 = sp.Matrix(
         [
-            # entry (1,1) as corrected in DESIGN.md: the printed text lost a fraction bar
+            # entry (1,1) as corrected in docs/engine.md (errata): the printed text lost a fraction bar
             [(-d1 * z_is**2 - (d2 + d) * z_ip**2) / z_is**2, -d / 2 * r, -d / 2 * r, k * r],
             [-d / 2 * r, (-d - d3 - 4 * d4) / 4, -d / 4 - d3 / 4, k / 2],
             [-d / 2 * r, -d / 4 - d3 / 4, (-d - d3 - 4 * d5) / 4, k / 2],

@@ -1,12 +1,38 @@
-"""The README's examples work as written."""
+"""The README's examples work as written, and so do the Examples of the package's docstrings."""
 
 from __future__ import annotations
 
+import doctest
+import importlib
 import json
+import pkgutil
 import re
+from types import ModuleType
+from typing import Any
+
+import pytest
 
 import gearspace
+import gearspace.core
 from tests.helpers import ROOT
+
+DOCTEST_FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
+# The engine's modules and the package (the examples name files relative to the repository root);
+# the service's modules (gearspace.api) have no examples.
+DOCUMENTED_MODULES = ["gearspace"] + [f"gearspace.core.{m.name}" for m in pkgutil.iter_modules(gearspace.core.__path__)]
+
+
+def python_section() -> str:
+    text = (ROOT / "README.md").read_text()
+    start = text.index("## Use it from Python")
+    return text[start : text.index("\n## ", start + 1)]
+
+
+def run_doctest(test: doctest.DocTest) -> None:
+    runner = doctest.DocTestRunner(optionflags=DOCTEST_FLAGS)
+    report: list[str] = []
+    runner.run(test, out=report.append)
+    assert runner.failures == 0, "".join(report)
 
 
 def test_readme_document_example_is_valid() -> None:
@@ -23,3 +49,46 @@ def test_readme_python_example() -> None:
     assert model.coordinates == ("w1", "w4", "w5", "fs")
     assert model["J_x"].latex.startswith(r"\left[")
     assert set(model.to_dict()["matrices"]) == set(gearspace.MATRIX_NAMES)
+
+
+def test_readme_python_blocks_run(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The Python block runs as it is, and the session after it prints what the README shows."""
+    monkeypatch.chdir(ROOT)
+    section = python_section()
+    code = re.search(r"```python\n(.*?)```", section, re.S)
+    session = re.search(r"```pycon\n(.*?)```", section, re.S)
+    assert code is not None and session is not None
+    namespace: dict[str, Any] = {}
+    exec(compile(code.group(1), "README.md", "exec"), namespace)
+    assert namespace["model"].coordinates == ("w1", "w4", "w5", "fs")
+    assert isinstance(namespace["doc"], dict)
+    test = doctest.DocTestParser().get_doctest(session.group(1), namespace, "README.md (pycon)", "README.md", 0)
+    assert len(test.examples) >= 10
+    run_doctest(test)
+
+
+@pytest.mark.parametrize("name", DOCUMENTED_MODULES)
+def test_docstring_examples(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+    module: ModuleType = importlib.import_module(name)
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    for test in finder.find(module, name):
+        run_doctest(test)
+
+
+def test_public_api_has_examples() -> None:
+    """The public entry points carry Examples that the test above runs."""
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    tested = {t.name for name in DOCUMENTED_MODULES for t in finder.find(importlib.import_module(name), name)}
+    for expected in (
+        "gearspace",
+        "gearspace.core.model.build_model",
+        "gearspace.core.model.validate",
+        "gearspace.core.model.load",
+        "gearspace.core.migrate.migrate",
+        "gearspace.core.model.Model",
+        "gearspace.core.matrix.LabeledMatrix",
+        "gearspace.core.matrix.LabeledMatrix.entry",
+        "gearspace.core.diagnostics.TopologyError",
+    ):
+        assert expected in tested, expected

@@ -13,10 +13,10 @@ from typing import Any
 
 import pytest
 import sympy as sp
-from benchmarks.cases import chain, eight_speed_all_slipping, example
-from benchmarks.reference import STEP_TWO, reference, step_one
 
 import gearspace
+from tests.cases import chain, eight_speed_all_slipping, example
+from tests.reference import STEP_TWO, reference, step_one
 
 
 def same(a: sp.MatrixBase, b: sp.MatrixBase) -> bool:

@@ -20,6 +20,8 @@ import jsonschema
 import pytest
 from jsonschema.exceptions import best_match
 
+from tests.cases import EIGHT_SPEED_GEARS, RAVIGNEAUX_GEARS, SHIFT_ELEMENTS
+
 SCHEMA_DIR = Path(__file__).resolve().parents[1] / "shared-schema"
 SCHEMA_PATH = SCHEMA_DIR / "topology.schema.json"
 EXAMPLES = sorted((SCHEMA_DIR / "examples").glob("*.json"))
@@ -367,15 +369,6 @@ def test_simple_planetary_ratio() -> None:
     assert ratio(doc, None, "sun", "carrier") == pytest.approx(1 + 78 / 30)
 
 
-RAVIGNEAUX_GEARS = {
-    "1st": ({"K1", "B2"}, 78 / 34),
-    "2nd": ({"K1", "B1"}, (78 / 34) * (1 - (1 - 34 / 78) * 78 / 116)),
-    "3rd": ({"K1", "K2"}, 1.0),
-    "4th": ({"K2", "B1"}, 78 / 116),
-    "R": ({"K3", "B2"}, -78 / 38),
-}
-
-
 @pytest.mark.parametrize("gear", RAVIGNEAUX_GEARS)
 def test_ravigneaux_ratios(gear: str) -> None:
     doc = load(SCHEMA_DIR / "examples" / "ravigneaux.json")
@@ -383,21 +376,6 @@ def test_ravigneaux_ratios(gear: str) -> None:
     assert ratio(doc, engaged, "turbine", "ring") == pytest.approx(expected)
     if gear == "1st":  # the document's own state
         assert ratio(doc, None, "turbine", "ring") == pytest.approx(expected)
-
-
-# Published ZF 8HP70 ratios (teeth 48/96, 48/96, 69/111, 23/85) and shift-element table.
-EIGHT_SPEED_GEARS = {
-    "1": ("ABC", 4.6957),
-    "2": ("ABE", 3.1304),
-    "3": ("BCE", 2.1039),
-    "4": ("BDE", 1.6667),
-    "5": ("BCD", 1.2845),
-    "6": ("CDE", 1.0000),
-    "7": ("ACD", 0.8392),
-    "8": ("ADE", 0.6667),
-    "R": ("ABD", -3.2968),
-}
-SHIFT_ELEMENTS = {"A": "brake_A", "B": "brake_B", "C": "clutch_C", "D": "clutch_D", "E": "clutch_E"}
 
 
 @pytest.mark.parametrize("gear", EIGHT_SPEED_GEARS)

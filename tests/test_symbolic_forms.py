@@ -11,10 +11,10 @@ from typing import Any
 
 import pytest
 import sympy as sp
-from benchmarks.cases import eight_speed_all_slipping, ten_speed_all_slipping
 from hypothesis import HealthCheck, given, settings
 
 import gearspace
+from tests.cases import eight_speed_all_slipping, ten_speed_all_slipping
 from tests.helpers import (
     EXAMPLES,
     assert_same,
@@ -67,7 +67,7 @@ def test_both_forms_equal_the_sympy_matrices(name: str) -> None:
 
 def test_compact_paper_example_is_eqs_45_to_47() -> None:
     """The paper's example, compact form: Delta_1 and Delta_2 named, M_q, A_q, B_q as in
-    eqs. (45)-(47) (with the DESIGN.md errata; the differential z_pS = z_pR), A and B their
+    eqs. (45)-(47) (with the errata in docs/engine.md; the differential z_pS = z_pR), A and B their
     eq. (10) products once the definitions are substituted."""
     J1, J2, J3, J4, J5 = sp.symbols("J_1 J_2 J_3 J_4 J_5")
     d1, d2, d3, d4, d5, d, k = sp.symbols("d_1 d_2 d_3 d_4 d_5 d k")

@@ -8,11 +8,10 @@ from itertools import combinations, pairwise
 from typing import Any
 
 import pytest
-from benchmarks.cases import ten_speed_all_slipping
 
 import gearspace
-from tests.helpers import EXAMPLES
-from tests.test_schema import EIGHT_SPEED_GEARS, RAVIGNEAUX_GEARS, SHIFT_ELEMENTS, load
+from tests.cases import EIGHT_SPEED_GEARS, RAVIGNEAUX_GEARS, SHIFT_ELEMENTS, ten_speed_all_slipping
+from tests.helpers import EXAMPLES, load_json
 
 
 def in_gear(doc: dict[str, Any], engaged: set[str]) -> dict[str, Any]:
@@ -39,7 +38,7 @@ def speed_ratio(model: gearspace.Model, inp: str, out: str) -> float:
 @pytest.mark.parametrize("gear", EIGHT_SPEED_GEARS)
 def test_eight_speed_ratios_through_the_engine(gear: str) -> None:
     letters, expected = EIGHT_SPEED_GEARS[gear]
-    doc = in_gear(load(EXAMPLES / "eight_speed_automatic.json"), {SHIFT_ELEMENTS[x] for x in letters})
+    doc = in_gear(load_json(EXAMPLES / "eight_speed_automatic.json"), {SHIFT_ELEMENTS[x] for x in letters})
     model = gearspace.build_model(doc, symbolic=False)
     assert speed_ratio(model, "input", "output") == pytest.approx(expected, abs=5e-5)
     # Two slipping shift elements are the inputs beside the engine and load torques.
@@ -49,13 +48,13 @@ def test_eight_speed_ratios_through_the_engine(gear: str) -> None:
 @pytest.mark.parametrize("gear", RAVIGNEAUX_GEARS)
 def test_ravigneaux_ratios_through_the_engine(gear: str) -> None:
     engaged, expected = RAVIGNEAUX_GEARS[gear]
-    model = gearspace.build_model(in_gear(load(EXAMPLES / "ravigneaux.json"), engaged), symbolic=False)
+    model = gearspace.build_model(in_gear(load_json(EXAMPLES / "ravigneaux.json"), engaged), symbolic=False)
     assert speed_ratio(model, "turbine", "ring") == pytest.approx(expected)
 
 
 def test_eight_speed_all_slipping_has_four_degrees_of_freedom() -> None:
     # Four simple sets on eight moving shafts: 8 - 4 = 4 speeds, and five clutch torques as inputs.
-    doc = in_gear(load(EXAMPLES / "eight_speed_automatic.json"), set())
+    doc = in_gear(load_json(EXAMPLES / "eight_speed_automatic.json"), set())
     model = gearspace.build_model(doc, symbolic=False)
     assert model.dof == 4
     assert [u.kind for u in model.inputs].count("clutch") == 5
@@ -90,7 +89,7 @@ TEN_SPEED_ELEMENTS = {
 
 
 def ten_speed(letters: str) -> dict[str, Any]:
-    doc = load(EXAMPLES / "ten_speed_automatic.json")
+    doc = load_json(EXAMPLES / "ten_speed_automatic.json")
     return in_gear(doc, {TEN_SPEED_ELEMENTS[x] for x in letters})
 
 
@@ -133,7 +132,7 @@ def test_ten_speed_unused_combinations() -> None:
 
 
 def test_ten_speed_document_is_in_first_gear() -> None:
-    doc = load(EXAMPLES / "ten_speed_automatic.json")
+    doc = load_json(EXAMPLES / "ten_speed_automatic.json")
     clutches = {c["id"]: c["engaged"] for c in doc["components"] if c["type"] == "clutch"}
     assert clutches == {
         "brake_A": True,

@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import sympy
@@ -73,6 +74,19 @@ def _model(args: argparse.Namespace) -> int:
     return 0
 
 
+def _openapi(args: argparse.Namespace) -> int:
+    from .api import Settings, create_app
+
+    # the defaults, not this shell's GEARSPACE_* variables: the committed spec is the same everywhere
+    spec = create_app(Settings.model_construct()).openapi()
+    text = json.dumps(spec, indent=2, ensure_ascii=False) + "\n"
+    if args.output:
+        Path(args.output).write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def _serve(args: argparse.Namespace) -> int:
     import logging
 
@@ -111,6 +125,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--expanded", action="store_true", help="symbolic entries written out (default: compact, over Delta_k)"
     )
     show.set_defaults(run=_model)
+    spec = sub.add_parser("openapi", help="print the service's OpenAPI spec (JSON; the defaults of the settings)")
+    spec.add_argument("--output", "-o", help="write it to this file")
+    spec.set_defaults(run=_openapi)
     serve = sub.add_parser("serve", help="run the HTTP service (settings from GEARSPACE_* variables)")
     serve.add_argument("--host", help="overrides GEARSPACE_HOST")
     serve.add_argument("--port", type=int, help="overrides GEARSPACE_PORT")

@@ -4,8 +4,10 @@ import { Canvas } from './components/Canvas';
 import { Inspector } from './components/Inspector';
 import { MessageBar } from './components/MessageBar';
 import { Palette } from './components/Palette';
+import { AppShell, SidePanel } from './components/Panels';
 import { PriorityPanel } from './components/PriorityPanel';
 import { ProblemsPanel } from './components/ProblemsPanel';
+import { ReplaceDialog } from './components/ReplaceDialog';
 import { ResultsPanel } from './components/ResultsPanel';
 import { Toolbar } from './components/Toolbar';
 import { editorStore } from './store/hooks';
@@ -43,20 +45,21 @@ export function App() {
 
   return (
     <ReactFlowProvider>
-      <div className="gs-app">
+      <AppShell>
         <Toolbar />
         <MessageBar />
         <Palette />
         <main className="gs-main">
           <Canvas />
         </main>
-        <aside className="gs-side" aria-label="Details">
+        <SidePanel>
           <Inspector />
           <ProblemsPanel />
           <PriorityPanel />
-        </aside>
+        </SidePanel>
         <ResultsPanel />
-      </div>
+        <ReplaceDialog />
+      </AppShell>
     </ReactFlowProvider>
   );
 }

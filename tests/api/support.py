@@ -13,9 +13,9 @@ from contextlib import contextmanager
 from typing import Any
 
 import httpx
-from benchmarks.cases import planetary_ladder
 
 from gearspace.api import Settings, create_app
+from tests.cases import planetary_ladder
 from tests.helpers import EXAMPLES
 
 with warnings.catch_warnings():

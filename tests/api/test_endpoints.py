@@ -775,3 +775,19 @@ def test_settings_defaults_are_the_documented_limits() -> None:
     assert fields["max_body_bytes"].default == MAX_BODY_BYTES
     assert fields["max_components"].default == MAX_COMPONENTS
     assert fields["cors_origins"].default_factory() == []  # type: ignore[misc,call-arg]
+
+
+def test_one_version_number(client: TestClient) -> None:
+    """The package metadata, gearspace.__version__ and the OpenAPI spec give the same version."""
+    import importlib.metadata
+
+    import gearspace
+
+    assert client.get("/openapi.json").json()["info"]["version"] == gearspace.__version__
+    assert importlib.metadata.version("gearspace") == gearspace.__version__
+
+
+def test_the_committed_openapi_spec_is_the_services(client: TestClient) -> None:
+    """shared-schema/openapi.json (the editor's API types are generated from it) is current."""
+    committed = json.loads((ROOT / "shared-schema" / "openapi.json").read_text(encoding="utf-8"))
+    assert client.get("/openapi.json").json() == committed, "stale: run `make openapi` and commit the result"

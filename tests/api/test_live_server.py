@@ -18,8 +18,8 @@ from typing import Any
 
 import httpx
 import pytest
-from benchmarks.cases import planetary_ladder
 
+from tests.cases import planetary_ladder
 from tests.live import Server, running_server, worker_pids
 
 ROOT = Path(__file__).resolve().parents[2]

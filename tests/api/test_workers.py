@@ -7,9 +7,9 @@ import json
 from typing import Any
 
 import pytest
-from benchmarks.cases import planetary_ladder
 
 from gearspace.api.workers import ComputationTimeout, PoolBusy, WorkerFailed, WorkerPool
+from tests.cases import planetary_ladder
 from tests.helpers import EXAMPLES
 
 
@@ -78,3 +78,29 @@ def test_a_failing_job_is_reported_and_the_worker_keeps_serving() -> None:
             await pool.close()
 
     asyncio.run(scenario())
+
+
+def test_log_lines_about_a_job_carry_its_request_id(caplog: pytest.LogCaptureFixture) -> None:
+    """Given, or the request being served (the context the service's request runs in)."""
+    from gearspace.api.errors import SERVED, Served
+
+    async def scenario() -> None:
+        pool = WorkerPool(size=1, timeout=10)
+        await pool.start()
+        try:
+            with pytest.raises(WorkerFailed):
+                await pool.run("no-such-job", {}, request_id="given-7")
+            SERVED.set(Served("served-8"))
+            with pytest.raises(WorkerFailed):
+                await pool.run("no-such-job", {})
+        finally:
+            await pool.close()
+
+    with caplog.at_level("ERROR", logger="gearspace.workers"):
+        asyncio.run(scenario())
+    failed = [r for r in caplog.records if "the job failed" in r.getMessage()]
+    assert [getattr(r, "request_id", None) for r in failed] == ["given-7", "served-8"]
+    assert [r.getMessage().endswith(f"(request {rid})") for r, rid in zip(failed, ("given-7", "served-8"))] == [
+        True,
+        True,
+    ]

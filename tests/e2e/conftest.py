@@ -14,11 +14,11 @@ from pathlib import Path
 import pytest
 from playwright.sync_api import Browser, Page, sync_playwright
 
+from tests.e2e.editor import ARTIFACTS
 from tests.live import ROOT, Server, running_server
 
 # The built editor; GEARSPACE_E2E_EDITOR points the scenarios at another build.
 EDITOR = Path(os.environ.get("GEARSPACE_E2E_EDITOR") or ROOT / "frontend" / "dist")
-ARTIFACTS = ROOT / "test-artifacts" / "e2e"
 CHROMIUM_ARGS = [
     "--no-sandbox",
     "--disable-gpu",

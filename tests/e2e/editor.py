@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import re
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,8 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 
 AUTOSAVE_KEY = "gearspace.editor.document"
 EXAMPLES = Path(__file__).resolve().parents[2] / "shared-schema" / "examples"
+# Screenshots of the scenarios (every scenario leaves one of its end state, see conftest.py).
+ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts" / "e2e"
 
 
 def example(name: str) -> dict[str, Any]:
@@ -215,3 +218,42 @@ def numeric_table(page: Page, name: str) -> tuple[list[str], list[str], list[lis
 def shown_number(text: str) -> float:
     """A number as the numeric table prints it (6 significant digits, 1.2e-5 for small ones)."""
     return float(text.replace("−", "-"))
+
+
+# -- the paper example, as the scenarios check it -------------------------------------------------
+
+
+def value_of(parameter: Any) -> float:
+    return parameter["value"] if isinstance(parameter, dict) else parameter
+
+
+def assert_same_topology(saved: dict[str, Any], paper: dict[str, Any]) -> None:
+    """Same components, types, wires and parameter values (symbols aside) as the paper example."""
+    assert sorted(c["id"] for c in saved["components"]) == sorted(c["id"] for c in paper["components"])
+    for expected in paper["components"]:
+        got = component(saved, expected["id"])
+        assert got["type"] == expected["type"], expected["id"]
+        assert got.get("ports") == expected.get("ports"), expected["id"]
+        assert got.get("label") == expected.get("label"), expected["id"]
+        for key in ("inertia", "damping", "stiffness", "teeth_primary", "teeth_secondary", "teeth_sun", "teeth_ring"):
+            if key in expected:
+                assert value_of(got[key]) == value_of(expected[key]), (expected["id"], key)
+        if "teeth_planets" in expected:
+            assert [value_of(p) for p in got["teeth_planets"]] == expected["teeth_planets"]
+    assert component(saved, "w1")["inertia"] == {"symbol": "J_1", "value": 0.2}
+    assert component(saved, "gear")["teeth_primary"] == {"symbol": "z_ip", "value": 13}
+    assert saved["state_priority"] == ["w1", "w4", "w5"]
+
+
+def assert_table_shows(page: Page, name: str, expected: dict[str, Any]) -> None:
+    cols, rows, cells = numeric_table(page, name)
+    assert cols == expected["cols"], name
+    assert rows == expected["rows"], name
+    assert len(cells) == len(expected["numeric"])
+    for r, (shown_row, want_row) in enumerate(zip(cells, expected["numeric"])):
+        assert len(shown_row) == len(want_row)
+        for c, (text, want) in enumerate(zip(shown_row, want_row)):
+            got = shown_number(text)
+            assert math.isclose(got, want, rel_tol=2e-5, abs_tol=1e-12), (
+                f"{name}[{rows[r]}, {cols[c]}]: {text} != {want}"
+            )

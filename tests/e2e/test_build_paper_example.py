@@ -77,42 +77,6 @@ def fill_in(page: Page, cid: str, spec: dict[str, Any]) -> None:
         ed.set_value(page, "Teeth planet 1", spec["teeth_planets"][0])
 
 
-def value_of(parameter: Any) -> float:
-    return parameter["value"] if isinstance(parameter, dict) else parameter
-
-
-def assert_same_topology(saved: dict[str, Any], paper: dict[str, Any]) -> None:
-    """Same components, types, wires and parameter values (symbols aside) as the paper example."""
-    assert sorted(c["id"] for c in saved["components"]) == sorted(c["id"] for c in paper["components"])
-    for expected in paper["components"]:
-        got = ed.component(saved, expected["id"])
-        assert got["type"] == expected["type"], expected["id"]
-        assert got.get("ports") == expected.get("ports"), expected["id"]
-        assert got.get("label") == expected.get("label"), expected["id"]
-        for key in ("inertia", "damping", "stiffness", "teeth_primary", "teeth_secondary", "teeth_sun", "teeth_ring"):
-            if key in expected:
-                assert value_of(got[key]) == value_of(expected[key]), (expected["id"], key)
-        if "teeth_planets" in expected:
-            assert [value_of(p) for p in got["teeth_planets"]] == expected["teeth_planets"]
-    assert ed.component(saved, "w1")["inertia"] == {"symbol": "J_1", "value": 0.2}
-    assert ed.component(saved, "gear")["teeth_primary"] == {"symbol": "z_ip", "value": 13}
-    assert saved["state_priority"] == ["w1", "w4", "w5"]
-
-
-def assert_table_shows(page: Page, name: str, expected: dict[str, Any]) -> None:
-    cols, rows, cells = ed.numeric_table(page, name)
-    assert cols == expected["cols"], name
-    assert rows == expected["rows"], name
-    assert len(cells) == len(expected["numeric"])
-    for r, (shown_row, want_row) in enumerate(zip(cells, expected["numeric"])):
-        assert len(shown_row) == len(want_row)
-        for c, (text, want) in enumerate(zip(shown_row, want_row)):
-            got = ed.shown_number(text)
-            assert math.isclose(got, want, rel_tol=2e-5, abs_tol=1e-12), (
-                f"{name}[{rows[r]}, {cols[c]}]: {text} != {want}"
-            )
-
-
 def test_build_paper_fig3_from_scratch(page: Page, server: Server, tmp_path: Path) -> None:
     paper = ed.example("paper_fig3")
     specs = {c["id"]: c for c in paper["components"]}
@@ -151,7 +115,7 @@ def test_build_paper_fig3_from_scratch(page: Page, server: Server, tmp_path: Pat
     expect(page.locator(".gs-node--error, .gs-node--warning")).to_have_count(0)
 
     saved = ed.save(page, tmp_path / "drawn.json")
-    assert_same_topology(saved, paper)
+    ed.assert_same_topology(saved, paper)
 
     ed.compute(page)
     expect(page.get_by_test_id("coordinates-summary")).to_contain_text("q = (w1, w4, w5, fs), 4 degrees of freedom")
@@ -163,7 +127,7 @@ def test_build_paper_fig3_from_scratch(page: Page, server: Server, tmp_path: Pat
     reference = build_model(paper).to_dict()  # the paper example's own numbers
     assert answer["coordinates"] == engine["coordinates"] == ["w1", "w4", "w5", "fs"]
     for name in ("A", "B", "C"):
-        assert_table_shows(page, name, answer["matrices"][name])
+        ed.assert_table_shows(page, name, answer["matrices"][name])
         for want in (engine, reference):
             for row, want_row in zip(answer["matrices"][name]["numeric"], want["matrices"][name]["numeric"]):
                 assert all(math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12) for a, b in zip(row, want_row))

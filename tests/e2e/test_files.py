@@ -25,6 +25,11 @@ BROKEN: list[tuple[str, bytes, str]] = [
         json.dumps({"schema_version": 1, "components": [{"id": "w1", "type": "warp_drive"}]}).encode(),
         '"w1" has an unknown type "warp_drive"',
     ),
+    (
+        "from_the_future.json",
+        json.dumps({"schema_version": 2, "components": []}).encode(),
+        "The document was written by a newer version of Gearspace (schema_version 2)",
+    ),
 ]
 
 

@@ -12,7 +12,7 @@ import httpx
 from playwright.sync_api import Locator, Page, expect
 
 from tests.e2e import editor as ed
-from tests.e2e.conftest import ARTIFACTS
+from tests.e2e.editor import ARTIFACTS
 from tests.live import Server
 
 

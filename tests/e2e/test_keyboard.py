@@ -24,8 +24,7 @@ from playwright.sync_api import FloatRect, Locator, Page, expect
 
 from gearspace import build_model
 from tests.e2e import editor as ed
-from tests.e2e.conftest import ARTIFACTS
-from tests.e2e.test_build_paper_example import assert_same_topology, assert_table_shows
+from tests.e2e.editor import ARTIFACTS
 from tests.live import Server
 
 # Palette button, id, and the key that adds it (both Enter and Space must work).
@@ -256,7 +255,7 @@ def test_build_paper_fig3_with_the_keyboard(page: Page, server: Server, tmp_path
     saved_path = tmp_path / "keyed.json"
     info.value.save_as(saved_path)
     saved = json.loads(saved_path.read_text(encoding="utf-8"))
-    assert_same_topology(saved, paper)
+    ed.assert_same_topology(saved, paper)
 
     press_button(page, page.get_by_role("button", name="Compute", exact=True))
     expect(page.get_by_test_id("results-summary")).to_be_visible(timeout=30_000)
@@ -272,7 +271,7 @@ def test_build_paper_fig3_with_the_keyboard(page: Page, server: Server, tmp_path
     assert answer["coordinates"] == mine["coordinates"] == engine["coordinates"] == ["w1", "w4", "w5", "fs"]
     for name in ("A", "B", "C", "D"):
         if name != "D":
-            assert_table_shows(page, name, answer["matrices"][name])
+            ed.assert_table_shows(page, name, answer["matrices"][name])
         for row, want_row in zip(mine["matrices"][name]["numeric"], answer["matrices"][name]["numeric"]):
             assert all(math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12) for a, b in zip(row, want_row))
     assert page.evaluate("window.__mouseEvents") == []

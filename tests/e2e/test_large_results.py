@@ -16,11 +16,11 @@ from typing import Any
 
 import httpx
 import pytest
-from benchmarks.cases import eight_speed_all_slipping
 from playwright.sync_api import FilePayload, Page, Response, Route, expect
 
+from tests.cases import eight_speed_all_slipping
 from tests.e2e import editor as ed
-from tests.e2e.conftest import ARTIFACTS
+from tests.e2e.editor import ARTIFACTS
 from tests.live import Server
 
 ANSWER_LIMIT = 90.0  # s: ~20 s for this case before issue 7, ~1 s since

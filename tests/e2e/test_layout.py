@@ -6,11 +6,11 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from benchmarks.cases import chain
 from playwright.sync_api import FilePayload, Page, expect
 
+from tests.cases import chain
 from tests.e2e import editor as ed
-from tests.e2e.conftest import ARTIFACTS
+from tests.e2e.editor import ARTIFACTS
 
 # Per node: the symbol (the xyflow node) and the texts of its caption, in screen pixels.
 BOXES_JS = """() => Object.fromEntries(
@@ -119,6 +119,23 @@ def test_a_layout_less_chain_is_laid_out_along_the_power_flow(page: Page) -> Non
     # Undo goes back to the drawing before Open (the empty one), in one step
     page.get_by_role("button", name="Undo", exact=True).click()
     expect(ed.nodes(page)).to_have_count(0)
+
+
+def test_a_long_layout_less_chain_is_cut_into_rows(page: Page) -> None:
+    """100 shafts in one row are unreadable at any zoom: the rows read like lines of text."""
+    n = 100
+    doc = chain(n, symbolic=False)
+    open_doc(page, doc, "chain100.json")
+    found = assert_laid_out(page, doc)
+    centres = [(found[f"s{i}"]["symbol"]["y"], cx(found, f"s{i}")) for i in range(1, n + 1)]
+    rows = sorted({round(y) for y, _ in centres})
+    assert len(rows) >= 5, rows
+    reading = sorted(range(n), key=lambda i: (round(centres[i][0]), centres[i][1]))
+    assert reading == list(range(n)), "shafts out of chain order in reading order"
+    # fitted, the shafts are drawn at a third of their size or more (one row: 0.05)
+    assert found["s1"]["symbol"]["w"] > 84 * 0.3, found["s1"]["symbol"]
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "layout-chain100.png"))
 
 
 def test_a_layout_less_ravigneaux_is_laid_out(page: Page) -> None:

@@ -1,7 +1,7 @@
 """Response bodies, as pydantic models: they document the API in the OpenAPI spec.
 
 Request bodies are topology documents; their schema is the shared JSON Schema itself
-(``shared-schema/topology.schema.json``), put into the spec by :mod:`gearspace.api.openapi`.
+(``shared-schema/topology.schema.json``), put into the spec by ``create_app`` (gearspace.api.service).
 """
 
 from __future__ import annotations
@@ -10,9 +10,13 @@ from typing import Literal
 
 from pydantic import BaseModel, Field
 
+from gearspace.core import Code
+
+from .errors import ErrorCode
+
 
 class DiagnosticOut(BaseModel):
-    code: str = Field(description="stable machine-readable code, e.g. unknown_shaft")
+    code: Code = Field(description="stable machine-readable code of the diagnostic, e.g. unknown_shaft")
     severity: Literal["error", "warning"]
     message: str = Field(description="what is wrong, in plain words")
     components: list[str] = Field(description="ids of the components involved")
@@ -81,8 +85,12 @@ class ModelResponse(BaseModel):
 
 
 class ErrorResponse(BaseModel):
-    code: str = Field(description="stable machine-readable code, e.g. invalid_json, computation_timeout")
-    message: str
+    code: ErrorCode = Field(
+        description="stable machine-readable code, e.g. invalid_json, computation_timeout (README: every code, its "
+        "status and what to do)"
+    )
+    message: str = Field(description="what went wrong and what to do, in plain words")
+    request_id: str = Field(description="the id of the request (its X-Request-ID), as the access log shows it")
     errors: list[DiagnosticOut] | None = None
     warnings: list[DiagnosticOut] | None = None
 
@@ -97,3 +105,5 @@ class Health(BaseModel):
     status: Literal["ok"]
     workers: int = Field(description="computation worker processes alive")
     idle_workers: int = Field(description="of which free to take a job now")
+    computations: int = Field(description="computations in flight (identical requests share one)")
+    waiting: int = Field(description="requests waiting for them")

@@ -1,8 +1,9 @@
 """The HTTP service: a thin adapter from requests to the engine.
 
 Parsing and checking a document is cheap and happens here; computing (Step I/II, or the
-computational checks of /validate) happens in worker processes. Every error is a JSON body
-``{"code", "message", ...}`` with a stable code; no input produces a 500.
+computational checks of /validate) happens in worker processes; identical requests in flight share
+one computation. Every error is a JSON body ``{"code", "message", "request_id", ...}`` whose code
+is an :class:`~gearspace.api.errors.ErrorCode`; no input produces a 500.
 """
 
 from __future__ import annotations
@@ -32,30 +33,104 @@ from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import Message
 
+from gearspace import __version__
 from gearspace.core import Code, Diagnostic, Severity, Topology
 from gearspace.core.parse import parse_topology
 from gearspace.core.printing import SymbolicForm
 
 from .cache import LRUCache, cache_key
+from .errors import SERVED, ErrorCode, Served, current_request_id
 from .jobs import to_json
 from .models import ErrorResponse, Health, ModelResponse, PresetSummary, ValidateResponse
 from .settings import Settings
 from .workers import ComputationTimeout, ComputationTooLarge, PoolBusy, WorkerDied, WorkerFailed, WorkerPool
 
 access_log = logging.getLogger("gearspace.access")
-REQUEST_ID = re.compile(r"[A-Za-z0-9._-]{1,64}")
+VALID_REQUEST_ID = re.compile(r"[A-Za-z0-9._-]{1,64}")
 
 
 class ApiError(Exception):
-    def __init__(
-        self, status: int, code: str, message: str, headers: dict[str, str] | None = None, **extra: Any
-    ) -> None:
+    """An error answer: its code (which gives its status), message, headers and extra fields."""
+
+    def __init__(self, code: ErrorCode, message: str, headers: dict[str, str] | None = None, **extra: Any) -> None:
         super().__init__(message)
-        self.status, self.code, self.message, self.headers, self.extra = status, code, message, headers, extra
+        self.status, self.code, self.message, self.headers, self.extra = code.status, code, message, headers, extra
 
 
-def error_body(code: str, message: str, **extra: Any) -> dict[str, Any]:
-    return {"code": code, "message": message, **extra}
+def error_body(code: ErrorCode, message: str, **extra: Any) -> dict[str, Any]:
+    """The body of an error answer, with the id of the request being served (noted for its access log line)."""
+    served = SERVED.get()
+    if served is not None:
+        served.error = code
+    return {"code": code.value, "message": message, "request_id": served.request_id if served else "", **extra}
+
+
+def error_response(code: ErrorCode, message: str, headers: dict[str, str] | None = None, **extra: Any) -> JSONResponse:
+    return JSONResponse(error_body(code, message, **extra), status_code=code.status, headers=headers)
+
+
+class Flight:
+    """One computation in flight and the requests waiting for it: identical requests share it (single flight).
+
+    Each waiter awaits it shielded, so a waiter that leaves (its client disconnected) does not stop it while another
+    still waits; the last one to leave cancels it (and so its worker). Its result, or its error, reaches every
+    waiter."""
+
+    def __init__(self, task: asyncio.Task[Any], request_id: str | None, abandon: Callable[[Flight], None]) -> None:
+        self.task = task
+        self.request_id = request_id  # of the request that started it: the worker pool logs the job under it
+        self.waiters = 0
+        self._abandon = abandon
+
+    async def join(self) -> Any:
+        self.waiters += 1
+        try:
+            return await asyncio.shield(self.task)
+        finally:
+            self.waiters -= 1
+            if self.waiters == 0 and not self.task.done():
+                self._abandon(self)
+                self.task.cancel()
+
+
+# The codes of a job that did not finish for a reason other than the document: /validate answers 200 with the
+# document's own diagnostics and a warning checks_incomplete instead.
+INCOMPLETE = frozenset(
+    {ErrorCode.COMPUTATION_TIMEOUT, ErrorCode.COMPUTATION_TOO_LARGE, ErrorCode.SERVICE_BUSY, ErrorCode.WORKER_FAILED}
+)
+
+# What each code means, in the OpenAPI spec (the README's table says the same, with what to do).
+MEANING: dict[ErrorCode, str] = {
+    ErrorCode.INVALID_JSON: "the body is not JSON (UTF-8, no NaN, not nested too deeply)",
+    ErrorCode.CORS_REJECTED: "a refused CORS preflight (OPTIONS with Origin)",
+    ErrorCode.PAYLOAD_TOO_LARGE: "the body is larger than GEARSPACE_MAX_BODY_BYTES",
+    ErrorCode.INVALID_TOPOLOGY: "the document has errors (`errors` and `warnings`, as /api/v1/validate lists them)",
+    ErrorCode.TOO_MANY_COMPONENTS: "more components than GEARSPACE_MAX_COMPONENTS (`errors`: one diagnostic "
+    "too_many_components)",
+    ErrorCode.COMPUTATION_TIMEOUT: "the computation ran past GEARSPACE_TIMEOUT_SECONDS and was stopped",
+    ErrorCode.COMPUTATION_TOO_LARGE: "the computation needed more memory than GEARSPACE_WORKER_MEMORY_MB and was "
+    "stopped",
+    ErrorCode.RESPONSE_TOO_LARGE: "the answer would be larger than GEARSPACE_MAX_RESPONSE_BYTES (the message says "
+    "what to ask for instead)",
+    ErrorCode.INVALID_REQUEST: "a bad query parameter",
+    ErrorCode.NOT_FOUND: "no such path",
+    ErrorCode.PRESET_NOT_FOUND: "no such preset",
+    ErrorCode.METHOD_NOT_ALLOWED: "a wrong method (`Allow` names the right ones)",
+    ErrorCode.CLIENT_DISCONNECTED: "the client left before its answer and its computation was stopped (never "
+    "received; the access log shows it)",
+    ErrorCode.SERVICE_BUSY: "every worker stayed busy past twice the time limit (`Retry-After`)",
+    ErrorCode.WORKER_FAILED: "the worker computing the job died, and so did the one that took it again",
+    ErrorCode.INTERNAL_ERROR: "a bug: the engine or the server failed unexpectedly",
+}
+
+
+def error_responses(*codes: ErrorCode) -> dict[int | str, dict[str, Any]]:
+    """OpenAPI responses of a route: for each status its error codes and what they mean."""
+    out: dict[int | str, dict[str, Any]] = {}
+    for code in codes:
+        entry = out.setdefault(code.status, {"model": ErrorResponse, "description": ""})
+        entry["description"] += ("; " if entry["description"] else "") + f"`{code.value}`: {MEANING[code]}"
+    return out
 
 
 class Presets:
@@ -89,13 +164,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     app = FastAPI(
         title="Gearspace",
-        version="1.0.0",
+        version=__version__,
         summary="From a drivetrain topology to its equations of motion.",
         description=(
             "Validate drivetrain topologies and compute their state-space models (coordinate partitioning: "
             "the generalized coordinates are real shaft speeds and torsions). Documents follow the topology "
             "schema at `GET /api/v1/schema`; examples at `GET /api/v1/presets`. Every error body has a stable "
-            "`code` and a `message`."
+            "`code` (schema `ErrorCode`: every code the service answers), a `message` and the `request_id` (the "
+            "response's `X-Request-ID`); diagnostics have the codes of schema `Code`."
         ),
         lifespan=lifespan,
     )
@@ -115,16 +191,20 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         request: Request, call_next: Callable[[Request], Awaitable[Response]]
     ) -> Response:
         incoming = request.headers.get("x-request-id", "")
-        request_id = incoming if REQUEST_ID.fullmatch(incoming) else uuid.uuid4().hex
+        request_id = incoming if VALID_REQUEST_ID.fullmatch(incoming) else uuid.uuid4().hex
         request.state.request_id = request_id
+        served = Served(request_id)
+        token = SERVED.set(served)  # the error bodies and the worker pool's log lines carry its id
         start = time.perf_counter()
         status = 500
         try:
             response = await call_next(request)
             status = response.status_code
         except Exception:  # the handlers below turn exceptions into responses; this is the last guard
-            access_log.exception("unhandled error", extra={"request_id": request_id})
-            response = JSONResponse(error_body("internal_error", "Unexpected server error."), status_code=500)
+            access_log.exception(f"unhandled error (request {request_id})", extra={"request_id": request_id})
+            response = error_response(ErrorCode.INTERNAL_ERROR, "Unexpected server error.")
+        finally:
+            SERVED.reset(token)
         response.headers["X-Request-ID"] = request_id
         access_log.info(
             json.dumps(
@@ -136,6 +216,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                     "status": status,
                     "duration_ms": round((time.perf_counter() - start) * 1000, 2),
                     "client": request.client.host if request.client else None,
+                    "code": served.error,  # of an error answer
+                    # how a computing request was answered: "computed" (by the job it started), "joined" (the job
+                    # of the identical request `job` already in flight), "cached"; null for the others
+                    "answer": getattr(request.state, "answer", None),
+                    "job": getattr(request.state, "job", None),
                 }
             )
         )
@@ -145,22 +230,23 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.exception_handler(ApiError)
     async def api_error(request: Request, exc: ApiError) -> JSONResponse:
-        return JSONResponse(error_body(exc.code, exc.message, **exc.extra), status_code=exc.status, headers=exc.headers)
+        return error_response(exc.code, exc.message, exc.headers, **exc.extra)
 
     @app.exception_handler(RequestValidationError)
     async def request_validation(request: Request, exc: RequestValidationError) -> JSONResponse:
         problems = "; ".join(f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors())
-        return JSONResponse(error_body("invalid_request", f"Invalid request: {problems}"), status_code=422)
+        return error_response(ErrorCode.INVALID_REQUEST, f"Invalid request: {problems}")
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        codes = {404: "not_found", 405: "method_not_allowed"}
+        code = {404: ErrorCode.NOT_FOUND, 405: ErrorCode.METHOD_NOT_ALLOWED}.get(exc.status_code)
+        if code is None:  # no route raises another; the editor's static files do (401: a file the server cannot read)
+            access_log.error(
+                f"HTTP {exc.status_code} ({exc.detail}) answered as internal_error (request {current_request_id()})"
+            )
+            return error_response(ErrorCode.INTERNAL_ERROR, "The server could not serve this path.")
         message = exc.detail if isinstance(exc.detail, str) else "HTTP error"
-        return JSONResponse(
-            error_body(codes.get(exc.status_code, "http_error"), message),
-            status_code=exc.status_code,
-            headers=getattr(exc, "headers", None),
-        )
+        return error_response(code, message, getattr(exc, "headers", None))
 
     # -- reading documents --------------------------------------------------------------------
 
@@ -168,12 +254,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         limit = settings.max_body_bytes
         declared = request.headers.get("content-length")
         if declared is not None and declared.isdigit() and int(declared) > limit:
-            raise ApiError(413, "payload_too_large", f"The request body is larger than the limit of {limit} bytes.")
+            raise ApiError(ErrorCode.PAYLOAD_TOO_LARGE, f"The request body is larger than the limit of {limit} bytes.")
         body = bytearray()
         async for chunk in request.stream():
             body += chunk
             if len(body) > limit:
-                raise ApiError(413, "payload_too_large", f"The request body is larger than the limit of {limit} bytes.")
+                raise ApiError(
+                    ErrorCode.PAYLOAD_TOO_LARGE, f"The request body is larger than the limit of {limit} bytes."
+                )
         request.state.body_size = len(body)
         return await run_blocking(len(body), parse_json, bytes(body))
 
@@ -187,7 +275,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         components = doc.get("components") if isinstance(doc, dict) else None
         if isinstance(components, list) and len(components) > settings.max_components:
             return Diagnostic(
-                Code.INVALID_DOCUMENT,
+                Code.TOO_MANY_COMPONENTS,
                 Severity.ERROR,
                 f"The topology has {len(components)} components; this service computes at most "
                 f"{settings.max_components} (GEARSPACE_MAX_COMPONENTS).",
@@ -196,11 +284,41 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             )
         return None
 
-    async def compute(kind: str, topology: Topology, payload: dict[str, Any], **options: bool | str) -> Any:
+    flights: dict[str, Flight] = {}  # the computations in flight, by cache key
+    app.state.flights = flights
+
+    def abandon(flight: Flight) -> None:
+        """Its last waiter left: a request that comes now starts a computation of its own."""
+        for key, other in list(flights.items()):
+            if other is flight:
+                del flights[key]
+
+    def landed(flight: Flight, task: asyncio.Task[Any]) -> None:
+        abandon(flight)
+        if not task.cancelled():
+            task.exception()  # retrieved, even when its last waiter left just as it failed
+
+    async def compute(
+        request: Request, kind: str, topology: Topology, payload: dict[str, Any], **options: bool | str
+    ) -> Any:
+        """The answer of a job: from the cache, from the identical job in flight, or from a new one."""
         key = cache_key(kind, topology, **options)
         cached = cache.get(key)
         if cached is not None:
+            request.state.answer = "cached"
             return cached
+        flight = flights.get(key)
+        if flight is None:
+            flight = Flight(asyncio.ensure_future(run_job(key, kind, topology, payload)), current_request_id(), abandon)
+            flights[key] = flight
+            flight.task.add_done_callback(lambda task: landed(flight, task))
+            request.state.answer = "computed"
+        else:
+            request.state.answer = "joined"
+        request.state.job = flight.request_id
+        return await flight.join()
+
+    async def run_job(key: str, kind: str, topology: Topology, payload: dict[str, Any]) -> Any:
         try:
             document = topology.to_document(layout=False, labels=False)
             result = await pool.run(
@@ -208,34 +326,30 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             )
         except ComputationTimeout as exc:
             raise ApiError(
-                422,
-                "computation_timeout",
+                ErrorCode.COMPUTATION_TIMEOUT,
                 f"The computation took longer than the limit of {exc.limit:g} s (GEARSPACE_TIMEOUT_SECONDS) and was "
                 "stopped. Ask for numeric results only (?symbolic=false), use fewer symbols, or raise the limit.",
             ) from None
         except PoolBusy as exc:
             raise ApiError(
-                503,
-                "service_busy",
+                ErrorCode.SERVICE_BUSY,
                 f"Every computation worker stayed busy for {exc.waited:g} s; try again shortly.",
                 headers={"Retry-After": "5"},
             ) from None
         except ComputationTooLarge as exc:
             raise ApiError(
-                422,
-                "computation_too_large",
+                ErrorCode.COMPUTATION_TOO_LARGE,
                 f"The computation needed more memory than the limit of {exc.limit_mb} MB per worker "
                 "(GEARSPACE_WORKER_MEMORY_MB) and was stopped. Ask for numeric results only (?symbolic=false), use "
                 "fewer symbols, or raise the limit.",
             ) from None
         except WorkerDied as exc:
             raise ApiError(
-                503,
-                "worker_failed",
+                ErrorCode.WORKER_FAILED,
                 f"The computation could not be finished: {exc}. Nothing is wrong with the request.",
             ) from None
         except WorkerFailed as exc:
-            raise ApiError(500, "internal_error", f"The computation failed unexpectedly: {exc}") from None
+            raise ApiError(ErrorCode.INTERNAL_ERROR, f"The computation failed unexpectedly: {exc}") from None
         cache.put(key, result)
         return result
 
@@ -253,24 +367,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             },
         }
     }
-    error_responses: dict[int | str, dict[str, Any]] = {
-        400: {"model": ErrorResponse, "description": "The body is not JSON (code invalid_json)."},
-        413: {"model": ErrorResponse, "description": "The body is larger than the limit (code payload_too_large)."},
-    }
-    busy_response: dict[int | str, dict[str, Any]] = {
-        503: {
-            "model": ErrorResponse,
-            "description": "Every computation worker stayed busy past the queue limit (code service_busy; "
-            "Retry-After), or the worker computing the job died and so did the one that took it again "
-            "(worker_failed).",
-        }
-    }
+    everywhere = (ErrorCode.NOT_FOUND, ErrorCode.METHOD_NOT_ALLOWED, ErrorCode.CORS_REJECTED, ErrorCode.INTERNAL_ERROR)
+    reading = (ErrorCode.INVALID_JSON, ErrorCode.PAYLOAD_TOO_LARGE, ErrorCode.CLIENT_DISCONNECTED, *everywhere)
 
     @app.post(
         "/api/v1/validate",
         response_model=ValidateResponse,
         openapi_extra=topology_body,
-        responses=error_responses,
+        responses=error_responses(*reading),
         summary="Check a topology document",
         description="Every problem of the document: errors (which stop a model) and warnings. Always 200 for a JSON "
         "body; if the computed checks cannot finish in time, a warning checks_incomplete says so.",
@@ -283,22 +387,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         topology, diagnostics = await run_blocking(request.state.body_size, parse_topology, doc)
         if topology is not None:
             try:
-                diagnostics_out = await compute("validate", topology, {})
+                diagnostics_out = await compute(request, "validate", topology, {})
             except ApiError as exc:
-                if exc.code not in ("computation_timeout", "computation_too_large", "service_busy", "worker_failed"):
+                if exc.code not in INCOMPLETE:
                     raise
                 # /validate answers 200 for any JSON: the document's structure is fine, say what was not checked.
-                diagnostics_out = [
-                    {
-                        "code": "checks_incomplete",
-                        "severity": "warning",
-                        "message": "The document is well formed, but the checks that need computing (redundant or "
-                        "contradicting constraints, locked shafts, a singular mass matrix) were not finished: "
-                        + exc.message,
-                        "components": [],
-                        "path": "",
-                    }
-                ]
+                incomplete = Diagnostic(
+                    Code.CHECKS_INCOMPLETE,
+                    Severity.WARNING,
+                    "The document is well formed, but the checks that need computing (redundant or contradicting "
+                    "constraints, locked shafts, a singular mass matrix) were not finished: " + exc.message,
+                )
+                diagnostics_out = [incomplete.to_dict()]
         else:
             diagnostics_out = [d.to_dict() for d in diagnostics]
         errors = [d for d in diagnostics_out if d["severity"] == "error"]
@@ -309,17 +409,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "/api/v1/model",
         response_model=ModelResponse,
         openapi_extra=topology_body,
-        responses={
-            **error_responses,
-            **busy_response,
-            422: {
-                "model": ErrorResponse,
-                "description": "The topology is invalid (code invalid_topology, with its diagnostics), has too many "
-                "components (too_many_components), its computation exceeded the time limit (computation_timeout) or "
-                "the memory limit of a worker (computation_too_large), or the answer would be larger than the "
-                "response limit (response_too_large).",
-            },
-        },
+        responses=error_responses(
+            *reading,
+            ErrorCode.INVALID_TOPOLOGY,
+            ErrorCode.TOO_MANY_COMPONENTS,
+            ErrorCode.COMPUTATION_TIMEOUT,
+            ErrorCode.COMPUTATION_TOO_LARGE,
+            ErrorCode.RESPONSE_TOO_LARGE,
+            ErrorCode.INVALID_REQUEST,
+            ErrorCode.SERVICE_BUSY,
+            ErrorCode.WORKER_FAILED,
+        ),
         summary="Compute the state-space model",
         description="Step I (M_bar, A_bar, B_bar, C_bar, J_f) and Step II (J_x, M_q, A_q, B_q, A, B, C, D), each with "
         "row and column labels, symbolically and numerically. Symbolic entries are sympy text (`sympy.sympify` reads "
@@ -345,12 +445,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         doc = await read_document(request)
         limit = too_many_components(doc)
         if limit is not None:
-            raise ApiError(422, "too_many_components", limit.message, errors=[limit.to_dict()], warnings=[])
+            raise ApiError(ErrorCode.TOO_MANY_COMPONENTS, limit.message, errors=[limit.to_dict()], warnings=[])
         topology, diagnostics = await run_blocking(request.state.body_size, parse_topology, doc)
         if topology is None:
             raise invalid_topology([d.to_dict() for d in diagnostics])
         form = symbolic_form if symbolic else "compact"  # without symbolic entries the forms are the same
         result = await compute(
+            request,
             "model",
             topology,
             {"symbolic": symbolic, "numeric": numeric, "symbolic_form": form},
@@ -362,7 +463,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             raise invalid_topology(result["diagnostics"])
         return model_response(result, topology, settings.max_response_bytes, symbolic, form)
 
-    @app.get("/api/v1/presets", response_model=list[PresetSummary], summary="The example topologies")
+    @app.get(
+        "/api/v1/presets",
+        response_model=list[PresetSummary],
+        responses=error_responses(*everywhere),
+        summary="The example topologies",
+    )
     async def list_presets() -> list[dict[str, str]]:
         return [
             {"id": pid, "name": doc.get("name", pid), "description": doc.get("description", "")}
@@ -374,22 +480,30 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         summary="One example topology document",
         responses={
             200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Topology"}}}},
-            404: {"model": ErrorResponse},
+            **error_responses(ErrorCode.PRESET_NOT_FOUND, *everywhere),
         },
     )
     async def get_preset(preset_id: str) -> JSONResponse:
         if preset_id not in presets.documents:
             known = ", ".join(presets.documents)
-            raise ApiError(404, "preset_not_found", f"There is no preset '{preset_id[:64]}'. Presets: {known}.")
+            raise ApiError(ErrorCode.PRESET_NOT_FOUND, f"There is no preset '{preset_id[:64]}'. Presets: {known}.")
         return JSONResponse(presets.documents[preset_id])
 
-    @app.get("/api/v1/schema", summary="The topology JSON Schema (draft 2020-12)")
+    @app.get(
+        "/api/v1/schema", responses=error_responses(*everywhere), summary="The topology JSON Schema (draft 2020-12)"
+    )
     async def get_schema() -> JSONResponse:
         return JSONResponse(presets.schema)
 
-    @app.get("/api/health", response_model=Health, summary="Liveness")
+    @app.get("/api/health", response_model=Health, responses=error_responses(*everywhere), summary="Liveness")
     async def health() -> dict[str, Any]:
-        return {"status": "ok", "workers": pool.alive, "idle_workers": pool.idle}
+        return {
+            "status": "ok",
+            "workers": pool.alive,
+            "idle_workers": pool.idle,
+            "computations": len(flights),
+            "waiting": sum(flight.waiters for flight in flights.values()),
+        }
 
     mount_editor(app, settings.editor_dir)
 
@@ -403,6 +517,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 routes=app.routes,
             )
             spec.setdefault("components", {}).setdefault("schemas", {}).update(topology_components(presets.schema))
+            only_error_responses(spec)
             app.openapi_schema = spec
         return app.openapi_schema
 
@@ -466,7 +581,7 @@ class JSONCORSMiddleware(CORSMiddleware):
             return response
         reason = bytes(response.body).decode()
         headers = {k: v for k, v in response.headers.items() if k.lower() not in ("content-length", "content-type")}
-        return JSONResponse(error_body("cors_rejected", f"{reason}."), status_code=400, headers=headers)
+        return error_response(ErrorCode.CORS_REJECTED, f"{reason}.", headers)
 
 
 def invalid_topology(diagnostics: list[dict[str, Any]]) -> ApiError:
@@ -474,7 +589,7 @@ def invalid_topology(diagnostics: list[dict[str, Any]]) -> ApiError:
     warnings = [d for d in diagnostics if d["severity"] == "warning"]
     first = errors[0]["message"] if errors else "The topology is invalid."
     more = f" ({len(errors) - 1} more problem{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
-    return ApiError(422, "invalid_topology", first + more, errors=errors, warnings=warnings)
+    return ApiError(ErrorCode.INVALID_TOPOLOGY, first + more, errors=errors, warnings=warnings)
 
 
 def model_response(result: dict[str, Any], topology: Topology, limit: int, symbolic: bool, form: str) -> Response:
@@ -500,8 +615,7 @@ def model_response(result: dict[str, Any], topology: Topology, limit: int, symbo
             "compact one (symbolic_form=compact)."
         )
     raise ApiError(
-        422,
-        "response_too_large",
+        ErrorCode.RESPONSE_TOO_LARGE,
         f"The answer would be {size} bytes of JSON, larger than the limit of {limit} bytes "
         f"(GEARSPACE_MAX_RESPONSE_BYTES). {instead}",
     )
@@ -546,7 +660,7 @@ class CancelOnDisconnect(APIRoute):
                         await work
             if stopped:
                 message = "The client closed the connection before the answer; the computation was stopped."
-                return JSONResponse(error_body("client_disconnected", message), status_code=499)
+                return error_response(ErrorCode.CLIENT_DISCONNECTED, message)
             return work.result()
 
         return run
@@ -562,6 +676,22 @@ def with_labels(model: dict[str, Any], topology: Topology) -> dict[str, Any]:
 
 def _label(topology: Topology, cid: str) -> str | None:
     return topology.by_id(cid).label
+
+
+def only_error_responses(spec: dict[str, Any]) -> None:
+    """FastAPI documents a 422 of its own shape (HTTPValidationError) for routes with parameters; this service answers
+    such errors as ErrorResponse with the code invalid_request."""
+    default = {"$ref": "#/components/schemas/HTTPValidationError"}
+    for operations in spec.get("paths", {}).values():
+        for operation in operations.values():
+            response = operation.get("responses", {}).get("422")
+            if response and response.get("content", {}).get("application/json", {}).get("schema") == default:
+                response["description"] = f"`{ErrorCode.INVALID_REQUEST.value}`: {MEANING[ErrorCode.INVALID_REQUEST]}"
+                response["content"]["application/json"]["schema"] = {"$ref": "#/components/schemas/ErrorResponse"}
+    schemas = spec.get("components", {}).get("schemas", {})
+    if "HTTPValidationError" not in json.dumps(spec.get("paths", {})):
+        schemas.pop("HTTPValidationError", None)
+        schemas.pop("ValidationError", None)
 
 
 def topology_components(schema: dict[str, Any]) -> dict[str, Any]:
@@ -585,20 +715,22 @@ def parse_json(body: bytes) -> Any:
     try:
         text = body.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ApiError(400, "invalid_json", f"The request body is not UTF-8 text (byte {exc.start}).") from None
+        raise ApiError(ErrorCode.INVALID_JSON, f"The request body is not UTF-8 text (byte {exc.start}).") from None
     try:
         doc = json.loads(text, parse_constant=_reject_constant)
     except RecursionError:
-        raise ApiError(400, "invalid_json", "The JSON is nested too deeply.") from None
+        raise ApiError(ErrorCode.INVALID_JSON, "The JSON is nested too deeply.") from None
     except ValueError as exc:
         message = str(exc)
         if "digits" in message and "limit" in message:
             message = "a number has more than 4300 digits"
-        raise ApiError(400, "invalid_json", f"The request body is not valid JSON: {message}") from None
+        raise ApiError(ErrorCode.INVALID_JSON, f"The request body is not valid JSON: {message}") from None
     try:  # "\ud800" escapes decode to unpaired surrogates, which no answer could echo
         json.dumps(doc, ensure_ascii=False).encode("utf-8")
     except UnicodeEncodeError:
-        raise ApiError(400, "invalid_json", "The JSON contains an unpaired surrogate escape (e.g. \\ud800).") from None
+        raise ApiError(
+            ErrorCode.INVALID_JSON, "The JSON contains an unpaired surrogate escape (e.g. \\ud800)."
+        ) from None
     except RecursionError:
-        raise ApiError(400, "invalid_json", "The JSON is nested too deeply.") from None
+        raise ApiError(ErrorCode.INVALID_JSON, "The JSON is nested too deeply.") from None
     return doc

@@ -24,7 +24,8 @@ Faults, each with a known cause:
 - a worker that dies otherwise (a crash, ``kill -9``) is replaced and the job retried once on
   another worker; a second death is reported as ``WorkerDied``.
 
-Every replacement is warmed up (a small real model) before it takes jobs.
+Every replacement is warmed up (a small real model) before it takes jobs. The pool's log lines about a job end with
+the id of the request it computes for (``(request <id>)``, and as the record's ``request_id``).
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ import socket
 import struct
 from multiprocessing.process import BaseProcess
 from typing import Any
+
+from .errors import current_request_id
 
 log = logging.getLogger("gearspace.workers")
 
@@ -182,6 +185,11 @@ def resident_memory(pid: int) -> int | None:
         return None
 
 
+def _of(request_id: str | None) -> str:
+    """The end of a log line about a job: the request it computes for."""
+    return f" (request {request_id})" if request_id else ""
+
+
 # -- the pool -------------------------------------------------------------------------------------------------
 
 
@@ -220,6 +228,7 @@ class WorkerPool:
         self._all: set[_Worker] = set()
         self._starting: set[asyncio.Task[None]] = set()
         self._closed = False
+        self.jobs = 0  # jobs run (each request that computes runs one; identical requests in flight share one)
 
     @property
     def memory_limit(self) -> int | None:
@@ -247,28 +256,44 @@ class WorkerPool:
     def alive(self) -> int:
         return sum(1 for w in self._all if w.process.is_alive())
 
-    async def run(self, kind: str, payload: dict[str, Any]) -> Any:
+    async def run(self, kind: str, payload: dict[str, Any], request_id: str | None = None) -> Any:
         """Run a job in a worker. Raises ComputationTimeout past the time limit, ComputationTooLarge past the memory
         limit, WorkerDied when the worker died and so did the one that took the job again, WorkerFailed when the job
-        raised, PoolBusy when no worker is free in time. Cancelling it (a client that left) stops the worker."""
+        raised, PoolBusy when no worker is free in time. Cancelling it (a client that left) stops the worker.
+
+        ``request_id`` (default: the request being served) goes into the log lines about the job."""
+        rid = request_id if request_id is not None else current_request_id()
+        extra = {"request_id": rid}
         frame = pickle.dumps((kind, payload), protocol=pickle.HIGHEST_PROTOCOL)
         first_death: str | None = None
+        self.jobs += 1
         while True:
             worker = await self._take()
             try:
-                status, value = await self._exchange(worker, frame, self.timeout)
+                status, value = await self._exchange(worker, frame, self.timeout, rid)
             except _Crashed as exc:
                 self._replace(worker)
                 if first_death is not None:
+                    log.warning("worker %s ended during a job (%s) again%s", worker.pid, exc, _of(rid), extra=extra)
                     raise WorkerDied(
                         f"the worker process ended during the computation ({first_death}), and so did the one that "
                         f"took it again ({exc})"
                     ) from None
                 first_death = str(exc)
-                log.warning("worker %s ended during a job (%s); the job goes to another worker", worker.pid, exc)
+                log.warning(
+                    "worker %s ended during a job (%s); the job goes to another worker%s",
+                    worker.pid,
+                    exc,
+                    _of(rid),
+                    extra=extra,
+                )
                 continue
             except asyncio.CancelledError:
-                log.info("job cancelled; worker %s stopped", worker.pid)
+                log.info("job cancelled; worker %s stopped%s", worker.pid, _of(rid), extra=extra)
+                self._replace(worker)
+                raise
+            except ComputationTimeout as exc:
+                log.warning("worker %s: %s; stopping it%s", worker.pid, exc, _of(rid), extra=extra)
                 self._replace(worker)
                 raise
             except BaseException:
@@ -276,6 +301,7 @@ class WorkerPool:
                 raise
             self._make_idle(worker)
             if status != "ok":
+                log.error("worker %s: the job failed: %s%s", worker.pid, value, _of(rid), extra=extra)
                 raise WorkerFailed(value)
             return value
 
@@ -316,7 +342,9 @@ class WorkerPool:
         except TimeoutError:
             raise PoolBusy(self.queue_timeout) from None
 
-    async def _exchange(self, worker: _Worker, frame: bytes | None, limit: float) -> tuple[str, Any]:
+    async def _exchange(
+        self, worker: _Worker, frame: bytes | None, limit: float, request_id: str | None = None
+    ) -> tuple[str, Any]:
         """Send ``frame`` (if any) and read the worker's reply whole, within ``limit`` seconds, watching its memory.
         Raises ComputationTimeout, ComputationTooLarge or _Crashed; the caller replaces the worker then."""
         loop = asyncio.get_running_loop()
@@ -329,14 +357,14 @@ class WorkerPool:
                     raise ComputationTimeout(limit)
                 await asyncio.wait({talk}, timeout=min(MEMORY_POLL, remaining))
                 if not talk.done():
-                    self._check_memory(worker)
+                    self._check_memory(worker, request_id)
         finally:
             if not talk.done():
                 talk.cancel()
         try:
             reply: tuple[str, Any] = pickle.loads(talk.result())
         except (asyncio.IncompleteReadError, ConnectionError, OSError) as exc:
-            raise await self._death(worker, exc) from None
+            raise await self._death(worker, exc, request_id) from None
         return reply
 
     @staticmethod
@@ -348,18 +376,23 @@ class WorkerPool:
         header = await worker.reader.readexactly(_FRAME.size)
         return await worker.reader.readexactly(_FRAME.unpack(header)[0])
 
-    def _check_memory(self, worker: _Worker) -> None:
+    def _check_memory(self, worker: _Worker, request_id: str | None = None) -> None:
         limit = self.memory_limit
         if limit is None or self.memory_limit_mb is None:
             return
         used = resident_memory(worker.pid)
         if used is not None and used > limit:
             log.warning(
-                "worker %s uses %.1f MB, past its limit of %d MB; stopping it", worker.pid, used / 2**20, limit >> 20
+                "worker %s uses %.1f MB, past its limit of %d MB; stopping it%s",
+                worker.pid,
+                used / 2**20,
+                limit >> 20,
+                _of(request_id),
+                extra={"request_id": request_id},
             )
             raise ComputationTooLarge(self.memory_limit_mb, used)
 
-    async def _death(self, worker: _Worker, exc: BaseException) -> Exception:
+    async def _death(self, worker: _Worker, exc: BaseException, request_id: str | None = None) -> Exception:
         """Why the worker's connection ended: the memory limit, or a crash (to retry)."""
         code = worker.process.exitcode
         for _ in range(100):  # its end of the socket closes as it exits; its status follows at once
@@ -368,7 +401,13 @@ class WorkerPool:
             await asyncio.sleep(0.01)
             code = worker.process.exitcode
         if self.memory_limit_mb is not None and code in (MEMORY_EXIT, -signal.SIGABRT):
-            log.warning("worker %s ran out of memory (exit status %s)", worker.pid, code)
+            log.warning(
+                "worker %s ran out of memory (exit status %s)%s",
+                worker.pid,
+                code,
+                _of(request_id),
+                extra={"request_id": request_id},
+            )
             return ComputationTooLarge(self.memory_limit_mb)
         if code is None:
             return _Crashed(f"it closed its connection: {exc}")

@@ -34,6 +34,18 @@ Sparse = dict[tuple[int, int], Element]
 
 @dataclass(frozen=True)
 class State:
+    """One state of x: a rigid shaft's speed or a flexible shaft's torsion.
+
+    Attributes
+    ----------
+    id : str
+        The shaft's id (also the label of its row and column in the matrices).
+    kind : {"speed", "torsion"}
+        A rigid shaft's speed, or a flexible shaft's torsion.
+    label : str or None
+        The shaft's label in the document.
+    """
+
     id: str  # the shaft's id
     kind: Literal["speed", "torsion"]
     label: str | None
@@ -41,6 +53,18 @@ class State:
 
 @dataclass(frozen=True)
 class Input:
+    """One input of u: a torque input's torque or a slipping clutch's torque (+1 on ``a``, -1 on ``b``).
+
+    Attributes
+    ----------
+    id : str
+        The torque input's or the slipping clutch's id.
+    kind : {"torque", "clutch"}
+        Which of the two.
+    label : str or None
+        Its label in the document.
+    """
+
     id: str  # the torque input's or the slipping clutch's id
     kind: Literal["torque", "clutch"]
     label: str | None
@@ -48,6 +72,20 @@ class Input:
 
 @dataclass(frozen=True)
 class Output:
+    """One output of y: a sensor.
+
+    Attributes
+    ----------
+    id : str
+        The sensor's id.
+    kind : {"speed", "torsion"}
+        A speed sensor on a rigid shaft, or a torsion sensor on a flexible shaft.
+    target : str
+        The id of the shaft it measures.
+    label : str or None
+        Its label in the document.
+    """
+
     id: str  # the sensor's id
     kind: Literal["speed", "torsion"]
     target: str  # the shaft it measures

@@ -7,9 +7,10 @@ pointer ``path`` into the document (``""`` is the whole document).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Iterable
+from dataclasses import dataclass
 from enum import StrEnum
+from typing import Any
 
 
 class Severity(StrEnum):
@@ -24,6 +25,7 @@ class Code(StrEnum):
     INVALID_JSON = "invalid_json"
     INVALID_DOCUMENT = "invalid_document"
     TOO_MANY_PROBLEMS = "too_many_problems"  # the list of problems was cut
+    TOO_MANY_COMPONENTS = "too_many_components"  # past the service's GEARSPACE_MAX_COMPONENTS (service only)
     UNSUPPORTED_SCHEMA_VERSION = "unsupported_schema_version"
     MISSING_FIELD = "missing_field"
     UNKNOWN_FIELD = "unknown_field"
@@ -65,6 +67,7 @@ class Code(StrEnum):
     MISSING_VALUES = "missing_values"
     VALUE_DEPENDENT_STRUCTURE = "value_dependent_structure"
     INEFFECTIVE_PLANETARY = "ineffective_planetary"
+    CHECKS_INCOMPLETE = "checks_incomplete"  # /validate could not finish its computed checks (service only)
 
 
 @dataclass(frozen=True)
@@ -102,14 +105,53 @@ def pointer(*parts: str | int) -> str:
     return "".join("/" + str(p).replace("~", "~0").replace("/", "~1") for p in parts)
 
 
-@dataclass
-class TopologyError(Exception):
-    """Raised when a topology cannot be turned into a model; carries every diagnostic found."""
+class TopologyError(ValueError):
+    """Raised when a topology cannot be turned into a model; carries every diagnostic found.
 
-    diagnostics: Sequence[Diagnostic] = field(default_factory=tuple)
+    A :class:`ValueError` (the document's value is wrong), so ``except ValueError`` catches it
+    too. It pickles with its diagnostics, so it reaches the parent process intact from a
+    :class:`~concurrent.futures.ProcessPoolExecutor` or joblib worker.
 
-    def __post_init__(self) -> None:
+    Parameters
+    ----------
+    diagnostics : iterable of Diagnostic
+        Everything found: the errors that stop the computation and any warnings.
+
+    Attributes
+    ----------
+    diagnostics : tuple of Diagnostic
+        Every diagnostic, in the order found.
+    errors : list of Diagnostic
+        The diagnostics of severity ``error``.
+
+    Examples
+    --------
+    >>> import pickle
+    >>> import gearspace
+    >>> try:
+    ...     gearspace.load({"schema_version": 1, "components": [{"id": "s", "type": "rigid_shaft"}]})
+    ... except gearspace.TopologyError as exc:
+    ...     caught = exc
+    >>> [d.code.value for d in caught.errors]
+    ['missing_parameter', 'missing_parameter']
+    >>> print(caught)
+    invalid topology:
+      missing_parameter: 's' needs a value for its inertia.
+      missing_parameter: 's' needs a value for its damping.
+    >>> isinstance(caught, ValueError), pickle.loads(pickle.dumps(caught)).diagnostics == caught.diagnostics
+    (True, True)
+    """
+
+    diagnostics: tuple[Diagnostic, ...]
+
+    def __init__(self, diagnostics: Iterable[Diagnostic] = ()) -> None:
+        self.diagnostics = tuple(diagnostics)
         super().__init__(self.__str__())
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # BaseException pickles ``args`` (the message) and calls the class with them again; this
+        # class is built from its diagnostics instead. The state keeps notes (add_note) and the like.
+        return (type(self), (self.diagnostics,), self.__dict__)
 
     @property
     def errors(self) -> list[Diagnostic]:

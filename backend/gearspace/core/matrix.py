@@ -27,7 +27,46 @@ def to_sympy(entry: Any) -> sympy.Expr:
     return entry.to_sympy() if isinstance(entry, RationalFunction) else entry
 
 
+# Beyond this many rows or columns a notebook shows the repr, not the LaTeX (MathJax would stall).
+LATEX_DISPLAY_LIMIT = 40
+
+
 class LabeledMatrix:
+    r"""One matrix of a model, with the labels of its rows and columns.
+
+    Built by :func:`~gearspace.build_model`, read through :class:`~gearspace.Model`
+    (``model.A``, ``model["J_x"]``). It holds its entries sparse and builds each dense form on
+    first use: :attr:`symbolic` (sympy), :attr:`exact` (sympy rationals), :attr:`numeric`
+    (numpy float64, read-only), :attr:`latex` and :meth:`symbolic_strings`. ``numpy.asarray``
+    takes it as its numeric array, and a notebook shows it as LaTeX.
+
+    Parameters
+    ----------
+    name : str
+        The matrix's name, one of :data:`~gearspace.MATRIX_NAMES`.
+    rows, cols : tuple of str
+        The labels: state, coordinate, input, output or constraint ids.
+    symbolic : mapping of (int, int) to sympy expression or RationalFunction, or None
+        The nonzero symbolic entries by position; ``None`` when not computed.
+    exact : mapping of (int, int) to rational, or None
+        The nonzero entries at the parameter values; ``None`` without numeric values.
+    collect : frozenset of str, optional
+        The parameters the compact form collects entries by (all but the teeth counts).
+    row_definitions : mapping of int to Definition, optional
+        Rows whose compact entries are written over a named determinant (``Delta_1``, ...).
+
+    Examples
+    --------
+    >>> import gearspace, numpy as np
+    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+    >>> model.M_q
+    LabeledMatrix('M_q', 4x4, rows=['w1', 'w4', 'w5', 'fs'], cols=['w1', 'w4', 'w5', 'fs'])
+    >>> model.M_q.entry("w1", "w1")
+    (J_1*z_is**2 + J_2*z_ip**2)/z_is**2
+    >>> np.asarray(model.M_q).shape, model.M_q.numeric.flags.writeable
+    ((4, 4), False)
+    """
+
     def __init__(
         self,
         name: str,
@@ -50,12 +89,25 @@ class LabeledMatrix:
 
     @property
     def shape(self) -> tuple[int, int]:
+        """``(len(rows), len(cols))``."""
         return (len(self.rows), len(self.cols))
 
     @cached_property
     def symbolic(self) -> sympy.ImmutableMatrix | None:
-        """The matrix in terms of the parameter symbols (fixed numbers stay numbers), each entry
-        one rational function (no definitions)."""
+        """The matrix in terms of the parameter symbols (fixed numbers stay numbers).
+
+        Returns
+        -------
+        sympy.ImmutableSparseMatrix or None
+            Each entry one rational function of the parameters (no definitions); ``None`` when
+            the model was built with ``symbolic=False``. Built on first access, then cached.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.symbolic[3, 0]
+        -z_ip/z_is
+        """
         if self.symbolic_entries is None:
             return None
         entries = {k: to_sympy(v) for k, v in self.symbolic_entries.items()}
@@ -63,7 +115,19 @@ class LabeledMatrix:
 
     @cached_property
     def exact(self) -> sympy.ImmutableMatrix | None:
-        """The numeric matrix as exact rationals (what ``numeric`` rounds)."""
+        """The numeric matrix as exact rationals (what :attr:`numeric` rounds).
+
+        Returns
+        -------
+        sympy.ImmutableSparseMatrix or None
+            ``None`` when a symbol has no value or the model was built with ``numeric=False``.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.exact[3, 0]
+        -13/41
+        """
         if self.exact_entries is None:
             return None
         entries = {k: v if isinstance(v, sympy.Basic) else QQ.to_sympy(v) for k, v in self.exact_entries.items()}
@@ -71,16 +135,68 @@ class LabeledMatrix:
 
     @cached_property
     def numeric(self) -> np.ndarray | None:
-        """The matrix at the parameter values, as float64 (``None`` when values are missing)."""
+        """The matrix at the parameter values, as float64: each entry the exact one, rounded.
+
+        Returns
+        -------
+        numpy.ndarray or None
+            A read-only array (the same one on every access; ``.copy()`` gives one to change);
+            ``None`` when a symbol has no value or the model was built with ``numeric=False``.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.numeric[3]
+        array([-0.31707317,  0.        ,  0.        ,  0.        ])
+        """
         if self.exact_entries is None:
             return None
         out = np.zeros(self.shape, dtype=np.float64)
         for (i, j), v in self.exact_entries.items():
             out[i, j] = float(v)
+        out.flags.writeable = False
         return out
 
+    def __array__(self, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
+        """The numeric array, for ``numpy.asarray(matrix)`` and numpy functions (numpy 2 protocol).
+
+        Raises
+        ------
+        ValueError
+            When there is no numeric matrix (a symbol without a value, or ``numeric=False``),
+            or when ``copy=False`` asks for another dtype.
+        """
+        numeric = self.numeric
+        if numeric is None:
+            raise ValueError(
+                f"{self.name} has no numeric values (a symbol has no value, or the model was built with "
+                "numeric=False); use .symbolic"
+            )
+        if dtype is not None and np.dtype(dtype) != numeric.dtype:
+            if copy is False:
+                raise ValueError(f"{self.name} is float64; converting it to {np.dtype(dtype)} needs a copy")
+            return numeric.astype(dtype)
+        return numeric.copy() if copy else numeric
+
     def texts(self, form: SymbolicForm = "compact") -> list[list[Text]] | None:
-        """Every entry as sympy text and LaTeX, row by row, in the given symbolic form."""
+        """Every entry as sympy text and LaTeX, row by row, in the given symbolic form.
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            ``compact`` collects each entry by the parameters and writes the rows of A and B
+            over the model's definitions; ``expanded`` writes each entry as one fraction.
+
+        Returns
+        -------
+        list of list of Text or None
+            ``None`` when the model was built with ``symbolic=False``.
+
+        Raises
+        ------
+        ValueError
+            When ``form`` is not one of the two.
+        """
         if self.symbolic_entries is None:
             return None
         if form not in SYMBOLIC_FORMS:
@@ -97,12 +213,53 @@ class LabeledMatrix:
         return grid
 
     def symbolic_strings(self, form: SymbolicForm = "compact") -> list[list[str]] | None:
-        """Entries as sympy-readable text, row by row."""
+        """Entries as sympy-readable text, row by row.
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            As in :meth:`texts`; compact entries of A and B may name the model's definitions.
+
+        Returns
+        -------
+        list of list of str or None
+            ``None`` when the model was built with ``symbolic=False``.
+
+        Raises
+        ------
+        ValueError
+            When ``form`` is not one of the two.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model.A.symbolic_strings()[0][0]
+        '(-d*z_ip**2 - d_1*z_is**2 - d_2*z_ip**2)/Delta_1'
+        >>> model.A.symbolic_strings("expanded")[0][0]
+        '(-d*z_ip**2 - d_1*z_is**2 - d_2*z_ip**2)/(J_1*z_is**2 + J_2*z_ip**2)'
+        """
         grid = self.texts(form)
         return None if grid is None else [[t.sympy for t in row] for row in grid]
 
     def latex_of(self, form: SymbolicForm = "compact") -> str | None:
-        """The matrix in LaTeX (a ``matrix`` environment, ``array`` beyond 10 columns)."""
+        """The matrix in LaTeX (a ``matrix`` environment, ``array`` beyond 10 columns).
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            As in :meth:`texts`.
+
+        Returns
+        -------
+        str or None
+            ``None`` when the model was built with ``symbolic=False``.
+
+        Raises
+        ------
+        ValueError
+            When ``form`` is not one of the two.
+        """
         grid = self.texts(form)
         if grid is None:
             return None
@@ -116,10 +273,44 @@ class LabeledMatrix:
 
     @property
     def latex(self) -> str | None:
-        """The matrix in LaTeX, compact form (A and B over the model's definitions)."""
+        r"""The matrix in LaTeX, compact form (A and B over the model's definitions).
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> print(gearspace.build_model("shared-schema/examples/paper_fig3.json").C.latex)
+        \left[\begin{matrix}1 & 0 & 0 & 0\\0 & 1 & 0 & 0\\0 & 0 & 1 & 0\end{matrix}\right]
+        """
         return self.latex_of("compact")
 
+    def _repr_latex_(self) -> str | None:
+        """How a notebook (Jupyter, IPython) shows the matrix: its LaTeX, symbolic if computed, else
+        the numbers; ``None`` (the repr is shown) beyond LATEX_DISPLAY_LIMIT rows or columns."""
+        if max(self.shape, default=0) > LATEX_DISPLAY_LIMIT:
+            return None
+        latex = self.latex
+        if latex is None:
+            numeric = self.numeric
+            if numeric is None:
+                return None
+            body = r"\\".join(" & ".join(f"{v:.6g}" for v in row) for row in numeric.tolist())
+            latex = rf"\left[\begin{{matrix}}{body}\end{{matrix}}\right]"
+        return rf"$\displaystyle {latex}$"
+
     def to_dict(self, form: SymbolicForm = "compact") -> dict[str, Any]:
+        """The matrix as JSON-ready data: ``rows``, ``cols``, ``symbolic``, ``latex``, ``numeric``.
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            The symbolic form of ``symbolic`` and ``latex`` (see :meth:`texts`).
+
+        Returns
+        -------
+        dict
+            ``symbolic`` and ``latex`` are ``None`` without a symbolic model, ``numeric`` (a list
+            of lists of floats) without numeric values.
+        """
         numeric = self.numeric
         return {
             "rows": list(self.rows),
@@ -130,10 +321,64 @@ class LabeledMatrix:
         }
 
     def entry(self, row: str, col: str) -> sympy.Expr:
-        """The symbolic entry at labelled row and column (one rational function)."""
-        assert self.symbolic_entries is not None, f"{self.name}: symbolic entries were not computed"
-        value = self.symbolic_entries.get((self.rows.index(row), self.cols.index(col)))
+        """The symbolic entry at a labelled row and column.
+
+        Parameters
+        ----------
+        row, col : str
+            Labels from :attr:`rows` and :attr:`cols`.
+
+        Returns
+        -------
+        sympy.Expr
+            One rational function of the parameters (no definitions); ``0`` for a zero entry.
+
+        Raises
+        ------
+        KeyError
+            When ``row`` or ``col`` is not a label of the matrix (the message names it).
+        ValueError
+            When the model was built with ``symbolic=False``.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model.J_x.entry("w2", "w1")
+        -z_ip/z_is
+        >>> model.J_x.entry("w9", "w1")
+        Traceback (most recent call last):
+        ...
+        KeyError: "J_x has no row 'w9'; its rows: w1, w4, w5, w2, w3, fs"
+        """
+        if self.symbolic_entries is None:
+            raise ValueError(f"{self.name} has no symbolic entries: the model was built with symbolic=False")
+        value = self.symbolic_entries.get((self._index("row", row), self._index("column", col)))
         return sympy.Integer(0) if value is None else to_sympy(value)
 
+    def _index(self, kind: str, label: str) -> int:
+        labels = self.rows if kind == "row" else self.cols
+        try:
+            return labels.index(label)
+        except ValueError:
+            raise KeyError(
+                f"{self.name} has no {kind} {label!r}; its {kind}s: {_abbreviated(labels, 20) or '(none)'}"
+            ) from None
+
     def __repr__(self) -> str:
-        return f"LabeledMatrix({self.name!r}, {self.shape[0]}x{self.shape[1]})"
+        rows, cols = (_abbreviated_list(labels) for labels in (self.rows, self.cols))
+        return f"LabeledMatrix({self.name!r}, {self.shape[0]}x{self.shape[1]}, rows={rows}, cols={cols})"
+
+
+def _abbreviated(labels: tuple[str, ...], limit: int) -> str:
+    """'a, b, c' or, past ``limit`` labels, 'a, b, ..., z (26)'."""
+    if len(labels) <= limit:
+        return ", ".join(labels)
+    return ", ".join([*labels[: limit - 2], "...", labels[-1]]) + f" ({len(labels)})"
+
+
+def _abbreviated_list(labels: tuple[str, ...], limit: int = 4) -> str:
+    """ "['a', 'b']" or, past ``limit`` labels, "['a', 'b', ..., 'z']"."""
+    if len(labels) <= limit:
+        return repr(list(labels))
+    return "[" + ", ".join([*(repr(x) for x in labels[: limit - 2]), "...", repr(labels[-1])]) + "]"

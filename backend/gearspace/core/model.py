@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import gc
 import json
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from os import PathLike
@@ -38,12 +38,46 @@ MATRIX_NAMES = ("M_bar", "A_bar", "B_bar", "C_bar", "J_f", "J_x", "M_q", "A_q", 
 Source = Topology | Mapping[str, Any] | str | PathLike[str]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Model:
     """A drivetrain's state-space model ``q' = A q + B u, y = C q + D u`` and how it was made.
 
-    ``matrices`` holds every matrix of the method (Step I: ``M_bar, A_bar, B_bar, C_bar, J_f``;
-    Step II: ``J_x, M_q, A_q, B_q, A, B, C, D``), each a :class:`LabeledMatrix`.
+    Made by :func:`build_model`. ``matrices`` holds every matrix of the method (Step I:
+    ``M_bar, A_bar, B_bar, C_bar, J_f``; Step II: ``J_x, M_q, A_q, B_q, A, B, C, D``), each a
+    :class:`LabeledMatrix`, also reachable as an attribute (``model.A``) or an item
+    (``model["J_x"]``).
+
+    Attributes
+    ----------
+    topology : Topology
+        The checked topology the model was computed from.
+    states : tuple of State
+        x, the shaft speeds and torsions, in priority order.
+    coordinates : tuple of str
+        q, the ids of the states chosen as generalized coordinates.
+    inputs : tuple of Input
+        u, the torque inputs and the torques of slipping clutches.
+    outputs : tuple of Output
+        y, the sensors.
+    constraints : tuple of str
+        The row labels of J_f (a component id, ``id:k`` for the k-th row of a planetary set).
+    matrices : mapping of str to LabeledMatrix
+        Every matrix, by name (:data:`MATRIX_NAMES`).
+    diagnostics : tuple of Diagnostic
+        What the computation found: warnings only (errors raise :class:`TopologyError`).
+    symbols : mapping of str to sympy.Rational or None
+        Every parameter symbol and its value (``None``: no value, so no numeric model).
+    definitions : tuple of Definition
+        The named determinants (``Delta_1``, ...) the compact form of A and B is written over.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+    >>> model.coordinates, model.dof
+    (('w1', 'w4', 'w5', 'fs'), 4)
+    >>> model.A.shape, model["B"].cols
+    ((4, 4), ('T_engine', 'T_wheel_L', 'T_wheel_R'))
     """
 
     topology: Topology
@@ -58,6 +92,7 @@ class Model:
     definitions: tuple[Definition, ...] = ()  # named denominators of the compact A and B
 
     def __getitem__(self, name: str) -> LabeledMatrix:
+        """The matrix called ``name`` (one of :data:`MATRIX_NAMES`); ``KeyError`` for another name."""
         return self.matrices[name]
 
     def __getattr__(self, name: str) -> LabeledMatrix:
@@ -72,14 +107,74 @@ class Model:
 
     @property
     def warnings(self) -> list[Diagnostic]:
+        """The diagnostics that did not stop the computation (redundant constraints, ...)."""
         return [d for d in self.diagnostics if not d.is_error]
 
     @property
     def missing_values(self) -> list[str]:
+        """The symbols without a value (when there are any, there is no numeric model)."""
         return [name for name, value in self.symbols.items() if value is None]
 
+    def __repr__(self) -> str:
+        """A one-screen summary (at most 12 lines); the matrices themselves are ``model.A`` etc."""
+        first = next(iter(self.matrices.values()), None)
+        forms = [
+            form
+            for form, present in (
+                ("symbolic", first is not None and first.symbolic_entries is not None),
+                ("numeric", first is not None and first.exact_entries is not None),
+            )
+            if present
+        ]
+        missing = self.missing_values
+        symbols = _listed(list(self.symbols))
+        if missing:
+            symbols += f"; {len(missing)} without a value: {_listed(missing, 40)}"
+        elif self.symbols:
+            symbols += "; all with values"
+        rows: list[tuple[str, str]] = [
+            (f"states ({len(self.states)})", _listed([s.id for s in self.states])),
+            (f"coordinates ({self.dof})", _listed(self.coordinates)),
+            (f"inputs ({len(self.inputs)})", _listed([u.id for u in self.inputs])),
+            (f"outputs ({len(self.outputs)})", _listed([y.id for y in self.outputs])),
+            (f"constraints ({len(self.constraints)})", _listed(self.constraints)),
+            ("dof", str(self.dof)),
+            (f"symbols ({len(self.symbols)})", symbols),
+        ]
+        if self.definitions:
+            rows.append((f"definitions ({len(self.definitions)})", _listed([d.name for d in self.definitions])))
+        rows.append((f"warnings ({len(self.warnings)})", _listed([d.code.value for d in self.warnings])))
+        rows.append(("matrices", " ".join(self.matrices) + f" ({' and '.join(forms) or 'no entries computed'})"))
+        width = max(len(label) for label, _ in rows) + 1
+        title = "Model" if self.topology.name is None else f"Model({_short(self.topology.name, 90)!r})"
+        return "\n".join([title, *(f"  {label + ':':<{width}} {text or '-'}" for label, text in rows)])
+
     def definition_texts(self, form: SymbolicForm = "compact") -> list[dict[str, Any]]:
-        """The definitions the compact form refers to (none for the expanded form)."""
+        """The definitions the compact form refers to (none for the expanded form).
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            The symbolic form; ``expanded`` has no definitions.
+
+        Returns
+        -------
+        list of dict
+            Per definition: ``name``, ``symbolic``, ``latex``, ``coordinates``, ``determinant``,
+            ``determinant_latex`` and ``description``.
+
+        Raises
+        ------
+        ValueError
+            When ``form`` is not one of the two.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> [(d["name"], d["symbolic"], d["coordinates"]) for d in model.definition_texts()][0]
+        ('Delta_1', 'J_1*z_is**2 + J_2*z_ip**2', ['w1'])
+        """
         if form not in SYMBOLIC_FORMS:
             raise ValueError(f"symbolic_form must be one of {', '.join(SYMBOLIC_FORMS)}, not {form!r}")
         if form != "compact":
@@ -105,9 +200,33 @@ class Model:
         return out
 
     def to_dict(self, symbolic_form: SymbolicForm = "compact") -> dict[str, Any]:
-        """Everything as JSON-ready data; ``symbolic_form`` chooses how symbolic entries are
-        written: ``compact`` (A and B over the named determinants in ``definitions``) or
-        ``expanded`` (every entry one rational function of the parameters)."""
+        """Everything as JSON-ready data, as the service's ``POST /api/v1/model`` answers it.
+
+        Parameters
+        ----------
+        symbolic_form : {"compact", "expanded"}
+            How symbolic entries are written: ``compact`` (A and B over the named determinants in
+            ``definitions``) or ``expanded`` (every entry one rational function of the parameters).
+
+        Returns
+        -------
+        dict
+            ``states``, ``coordinates``, ``inputs``, ``outputs``, ``constraints``, ``dof``,
+            ``warnings``, ``symbolic_form``, ``definitions`` and ``matrices`` (each as
+            :meth:`LabeledMatrix.to_dict`).
+
+        Raises
+        ------
+        ValueError
+            When ``symbolic_form`` is not one of the two.
+
+        Examples
+        --------
+        >>> import gearspace, json
+        >>> data = gearspace.build_model("shared-schema/examples/paper_fig3.json").to_dict("expanded")
+        >>> data["dof"], data["definitions"], len(json.dumps(data)) > 1000
+        (4, [], True)
+        """
         definitions = self.definition_texts(symbolic_form)
         return {
             "states": [{"id": s.id, "kind": s.kind, "label": s.label} for s in self.states],
@@ -121,6 +240,24 @@ class Model:
             "definitions": definitions,
             "matrices": {name: m.to_dict(symbolic_form) for name, m in self.matrices.items()},
         }
+
+
+def _listed(items: Sequence[str], width: int = 60) -> str:
+    """Items joined by commas, cut with '... (N more)' where the line would pass ``width``."""
+    shown: list[str] = []
+    used = 0
+    for k, item in enumerate(items):
+        rest = len(items) - k
+        if used + len(item) > width and rest > 1:
+            shown.append(f"... ({rest} more)")
+            break
+        shown.append(item)
+        used += len(item) + 2
+    return ", ".join(shown)
+
+
+def _short(text: str, width: int) -> str:
+    return text if len(text) <= width else text[: width - 3] + "..."
 
 
 def _determinant_text(d: Definition, style: Style) -> Text:
@@ -147,6 +284,26 @@ def validate(source: Source) -> list[Diagnostic]:
     singular mass matrix). Runs one pass only: the fast exact numeric one when every symbol
     has a value, else the symbolic one; so it cannot notice ``value_dependent_structure``,
     which needs both.
+
+    Parameters
+    ----------
+    source : dict, str, os.PathLike or Topology
+        A topology document (a dict; numbers may be numpy scalars or fractions), the path of a
+        JSON file, or a topology from :func:`load`.
+
+    Returns
+    -------
+    list of Diagnostic
+        Empty for a valid document without warnings. A file that cannot be read or is not JSON
+        gives an ``invalid_document`` or ``invalid_json`` error.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> gearspace.validate("shared-schema/examples/paper_fig3.json")
+    []
+    >>> [d.code.value for d in gearspace.validate({"schema_version": 1, "components": "none"})]
+    ['invalid_field']
     """
     try:
         topology = load(source)
@@ -159,9 +316,31 @@ def validate(source: Source) -> list[Diagnostic]:
 
 
 def load(source: Source) -> Topology:
-    """A topology from a document (dict), a path to a JSON file, or a Topology.
+    """A checked topology from a document (dict), a path to a JSON file, or a Topology.
 
-    Raises :class:`TopologyError` with every diagnostic when the document is invalid.
+    Parameters
+    ----------
+    source : dict, str, os.PathLike or Topology
+        A topology document (a dict: JSON data, whose numbers may also be numpy scalars or
+        :class:`fractions.Fraction`), the path of a JSON file, or a topology (returned as it is).
+        A document of an older ``schema_version`` is migrated first (:func:`migrate`).
+
+    Returns
+    -------
+    Topology
+        Immutable; every reference in it is valid.
+
+    Raises
+    ------
+    TopologyError
+        With every diagnostic, when the document is invalid or the file cannot be read.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> topology = gearspace.load("shared-schema/examples/paper_fig3.json")
+    >>> topology.name, len(topology.components)
+    ('Paper Fig. 3: conventional drivetrain with differential', 14)
     """
     if isinstance(source, Topology):
         return source
@@ -173,10 +352,47 @@ def load(source: Source) -> Topology:
 
 
 def build_model(source: Source, *, symbolic: bool = True, numeric: bool = True) -> Model:
-    """Compute the model. ``symbolic``/``numeric`` choose which entries to compute.
+    """Compute a drivetrain's state-space model ``q' = A q + B u, y = C q + D u``.
 
-    Raises :class:`TopologyError` (carrying diagnostics) when no model exists; never anything
-    else for any input document.
+    Parameters
+    ----------
+    source : dict, str, os.PathLike or Topology
+        A topology document (a dict: JSON data, whose numbers may also be numpy scalars or
+        :class:`fractions.Fraction`), the path of a JSON file, or a topology from :func:`load`.
+    symbolic : bool, default True
+        Compute the matrices in terms of the parameter symbols (``False`` is much faster for
+        large drivetrains).
+    numeric : bool, default True
+        Compute the matrices at the symbols' values (exactly, then rounded to float64). Without
+        a value for every symbol there is no numeric model, whatever this says.
+
+    Returns
+    -------
+    Model
+        The coordinates, inputs, outputs, every matrix and the warnings.
+
+    Raises
+    ------
+    TopologyError
+        With every diagnostic, when no model exists (an invalid document, a singular mass
+        matrix, ...); never anything else for any input document.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+    >>> model.A.rows
+    ('w1', 'w4', 'w5', 'fs')
+    >>> doc = {
+    ...     "schema_version": 1,
+    ...     "components": [
+    ...         {"id": "a", "type": "rigid_shaft", "inertia": {"symbol": "J", "value": 2}, "damping": 0.5},
+    ...         {"id": "T", "type": "torque_input", "ports": {"shaft": "a"}},
+    ...     ],
+    ... }
+    >>> model = gearspace.build_model(doc)
+    >>> model.A.symbolic, model.B.numeric
+    (Matrix([[-1/(2*J)]]), array([[0.5]]))
     """
     with _cyclic_gc_paused():
         return _build_model(source, symbolic, numeric)

@@ -9,17 +9,18 @@ become plain ``sympy.Symbol`` names.
 from __future__ import annotations
 
 import math
+import numbers
 import re
-import sys
 from collections.abc import Mapping
 from typing import Any
 
+import numpy as np
 import sympy
 
 from .diagnostics import Code, Diagnostic, error, pointer
+from .migrate import migrate_document
 from .topology import (
     PORTS,
-    SCHEMA_VERSION,
     Clutch,
     Component,
     FlexibleShaft,
@@ -42,6 +43,7 @@ MAX_NAME_LENGTH = 200
 MAX_DESCRIPTION_LENGTH = 10_000
 # Beyond these a number is a typo, and floats of the results would overflow.
 MAX_PARAMETER = 1e15
+MAX_PARAMETER_EXACT = sympy.Integer(10**15)
 MAX_TEETH = 100_000
 MAX_DIAGNOSTICS = 200  # a broken 1 MiB document can have 100,000 problems; nobody reads past the first
 
@@ -80,14 +82,70 @@ TYPE_NAMES = {
 
 
 def is_number(value: object) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+    """A real number, as JSON or the scientific Python stack gives it: ``int``, ``float``, numpy
+    integer and float scalars, ``fractions.Fraction`` and any other :class:`numbers.Real`; not
+    ``bool`` (nor ``numpy.bool_``), not complex.
+
+    Examples
+    --------
+    >>> import fractions, numpy as np
+    >>> [is_number(v) for v in (1, 0.5, np.int64(3), np.float32(0.1), fractions.Fraction(1, 3))]
+    [True, True, True, True, True]
+    >>> [is_number(v) for v in (True, np.bool_(True), "1", 1j, None)]
+    [False, False, False, False, False]
+    """
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
-def exact(value: int | float) -> sympy.Rational:
-    """The rational a person meant by a JSON number: 0.1 is 1/10 (shortest decimal repr)."""
-    if isinstance(value, int):
-        return sympy.Integer(value)
-    return sympy.Rational(repr(value))
+def is_finite(value: numbers.Real) -> bool:
+    """Not infinite, not NaN. Integers and fractions always are (and may be too large for a float)."""
+    if isinstance(value, numbers.Rational):
+        return True
+    if isinstance(value, np.floating):
+        return bool(np.isfinite(value))
+    try:
+        return math.isfinite(float(value))
+    except (OverflowError, ValueError):
+        return False
+
+
+def show_number(value: numbers.Real) -> str:
+    """A number for a message: as Python prints it (``0.1``, ``1/3``), a huge integer by its size."""
+    try:
+        text = str(value)
+    except ValueError:  # an int of more than 4300 digits
+        size = abs(int(value)).bit_length() if isinstance(value, numbers.Integral) else 0
+        return f"a whole number of about {int(size * math.log10(2))} digits"
+    return text if len(text) <= 40 else f"{text[:20]}...({len(text)} characters)"
+
+
+def exact(value: numbers.Real) -> sympy.Rational:
+    """The rational a person meant by a number: ``0.1`` is 1/10, the shortest decimal that reads
+    back as the same float, not the float's binary value.
+
+    Integers (numpy's too) are taken as they are, and so are fractions (:class:`numbers.Rational`
+    such as ``fractions.Fraction``): they are exact already. A numpy float is read like a Python
+    float in its own precision: ``np.float64(0.1)`` is ``0.1``, and so is ``np.float32(0.1)``
+    (its shortest decimal, not the float64 ``0.10000000149011612`` it widens to). Any other real
+    (``sympy.Float``, ...) is taken as the Python float it converts to.
+
+    Examples
+    --------
+    >>> import fractions, numpy as np
+    >>> exact(0.1), exact(np.float64(0.1)), exact(np.float32(0.1)), exact(np.int64(7))
+    (1/10, 1/10, 1/10, 7)
+    >>> exact(fractions.Fraction(1, 3)), exact(2.5e-3)
+    (1/3, 1/400)
+    """
+    if isinstance(value, numbers.Integral):
+        return sympy.Integer(int(value))
+    if isinstance(value, numbers.Rational):
+        return sympy.Rational(int(value.numerator), int(value.denominator))
+    if isinstance(value, float):  # also numpy.float64, a subclass of float (whose repr is "np.float64(...)")
+        return sympy.Rational(repr(float(value)))
+    if isinstance(value, np.floating):
+        return sympy.Rational(np.format_float_scientific(value, unique=True, trim="-"))
+    return sympy.Rational(repr(float(value)))
 
 
 class _Parser:
@@ -149,49 +207,55 @@ class _Parser:
                 Code.INVALID_PARAMETER, f"The {what} of '{cid}' must be a number, not {type_name(raw)}.", [cid], path
             )
             return None
-        assert isinstance(raw, (int, float))
-        if isinstance(raw, float) and not math.isfinite(raw):
-            self.err(Code.INVALID_PARAMETER, f"The {what} of '{cid}' must be a finite number, not {raw}.", [cid], path)
+        assert isinstance(raw, numbers.Real)
+        shown = show_number(raw)
+        if not is_finite(raw):
+            self.err(
+                Code.INVALID_PARAMETER, f"The {what} of '{cid}' must be a finite number, not {shown}.", [cid], path
+            )
             return None
+        value = exact(raw)  # the checks compare exact values, whatever type the number came as
         if kind == TEETH:
-            if raw != int(raw) or raw < 1:
+            if value.q != 1 or value < 1:
                 self.err(
                     Code.INVALID_TEETH_COUNT,
-                    f"The {what} of '{cid}' is {raw}: a number of teeth is a whole number of at least 1.",
+                    f"The {what} of '{cid}' is {shown}: a number of teeth is a whole number of at least 1.",
                     [cid],
                     path,
                 )
                 return None
-            if raw > MAX_TEETH:
-                self.err(Code.PARAMETER_TOO_LARGE, f"The {what} of '{cid}' ({raw}) is above {MAX_TEETH}.", [cid], path)
+            if value > MAX_TEETH:
+                self.err(
+                    Code.PARAMETER_TOO_LARGE, f"The {what} of '{cid}' ({shown}) is above {MAX_TEETH}.", [cid], path
+                )
                 return None
-            return sympy.Integer(int(raw))
-        if abs(raw) > MAX_PARAMETER:
+            return value
+        if abs(value) > MAX_PARAMETER_EXACT:
             self.err(
                 Code.PARAMETER_TOO_LARGE,
-                f"The {what} of '{cid}' ({raw}) is larger than {MAX_PARAMETER:g}; check its unit.",
+                f"The {what} of '{cid}' ({shown}) is larger than {MAX_PARAMETER:g}; check its unit.",
                 [cid],
                 path,
             )
             return None
-        if kind == POSITIVE and raw <= 0:
+        if kind == POSITIVE and value <= 0:
             self.err(
                 Code.NONPOSITIVE_STIFFNESS,
-                f"The {what} of '{cid}' is {raw}: it must be greater than zero (a shaft without "
+                f"The {what} of '{cid}' is {shown}: it must be greater than zero (a shaft without "
                 "stiffness transmits nothing; remove it instead).",
                 [cid],
                 path,
             )
             return None
-        if kind == NONNEGATIVE and raw < 0:
+        if kind == NONNEGATIVE and value < 0:
             self.err(
                 Code.NEGATIVE_PARAMETER,
-                f"The {what} of '{cid}' is {raw}: it cannot be negative.",
+                f"The {what} of '{cid}' is {shown}: it cannot be negative.",
                 [cid],
                 path,
             )
             return None
-        return exact(raw)
+        return value
 
     def note_symbol_value(self, symbol: str, value: sympy.Rational, cid: str, path: str) -> None:
         first = self.symbol_values.get(symbol)
@@ -246,7 +310,7 @@ class _Parser:
                     [cid],
                     pointer_join(base, "engaged"),
                 )
-            elif not isinstance(engaged, bool):
+            elif not isinstance(engaged, (bool, np.bool_)):
                 self.err(
                     Code.INVALID_FIELD,
                     f"'engaged' of the clutch '{cid}' must be true or false, not {type_name(engaged)}.",
@@ -443,18 +507,7 @@ class _Parser:
                     f"Unknown top-level field '{key}'. Allowed: {', '.join(sorted(TOP_LEVEL_FIELDS))}.",
                     path=pointer(key),
                 )
-        if "schema_version" not in doc:
-            self.err(
-                Code.MISSING_FIELD,
-                f"The document has no 'schema_version'; this version of Gearspace reads schema_version {SCHEMA_VERSION}.",
-                path="/schema_version",
-            )
-        elif not is_number(doc["schema_version"]) or doc["schema_version"] != SCHEMA_VERSION:
-            self.err(
-                Code.UNSUPPORTED_SCHEMA_VERSION,
-                f"schema_version {doc['schema_version']!r} is not supported; this version of Gearspace reads schema_version {SCHEMA_VERSION}.",
-                path="/schema_version",
-            )
+        # the version is checked (and an older document brought forward) by migrate_document
         texts: dict[str, str | None] = {}
         for key, limit in (("name", MAX_NAME_LENGTH), ("description", MAX_DESCRIPTION_LENGTH)):
             value = doc.get(key)
@@ -644,15 +697,31 @@ class _Parser:
             if not ID_PATTERN.fullmatch(key) or len(key) > MAX_ID_LENGTH:
                 self.err(Code.INVALID_LAYOUT, f"The layout key {key[:80]!r} is not a component id.", path=path)
                 continue
-            if not isinstance(entry, dict) or not all(
-                is_number(entry.get(axis)) and abs(entry[axis]) <= sys.float_info.max for axis in ("x", "y")
-            ):
+            if not isinstance(entry, dict) or not all(_is_coordinate(entry.get(axis)) for axis in ("x", "y")):
                 self.err(
                     Code.INVALID_LAYOUT, f"The layout of '{key}' must be an object with numeric x and y.", path=path
                 )
                 continue
-            out[key] = dict(entry)
+            out[key] = {k: _plain_number(v) if k in ("x", "y") else v for k, v in entry.items()}
         return out
+
+
+def _is_coordinate(value: object) -> bool:
+    """A number that is a finite float (a layout position)."""
+    if not is_number(value):
+        return False
+    assert isinstance(value, numbers.Real)
+    try:
+        return is_finite(value) and math.isfinite(float(value))
+    except OverflowError:
+        return False
+
+
+def _plain_number(value: Any) -> int | float:
+    """A layout coordinate as JSON has it (a numpy or fraction coordinate written back as int or float)."""
+    if type(value) in (int, float):
+        return value  # type: ignore[no-any-return]
+    return int(value) if isinstance(value, numbers.Integral) else float(value)
 
 
 def raw_connections(raw: Mapping[str, Any]) -> list[tuple[str, str]]:
@@ -685,7 +754,9 @@ def type_name(value: object) -> str:
         return "null"
     if isinstance(value, bool):
         return "true/false"
-    if isinstance(value, (int, float)):
+    if isinstance(value, np.bool_):
+        return "true/false"
+    if isinstance(value, numbers.Real):
         return "a number"
     if isinstance(value, str):
         return "text"
@@ -700,6 +771,8 @@ def parse_topology(doc: object) -> tuple[Topology | None, list[Diagnostic]]:
     """Check a document. Returns the topology (``None`` when there are errors) and diagnostics
     (at most MAX_DIAGNOSTICS of them, the last one saying how many more there were)."""
     parser = _Parser()
+    doc, migration_errors = migrate_document(doc)
+    parser.diagnostics.extend(migration_errors)
     try:
         topology = parser.document(doc)
     except RecursionError:

@@ -21,7 +21,6 @@ and each determined state is a combination of free states that come before it.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -358,11 +357,3 @@ def _massless_motion(states: list[int], G: dict[int, dict[int, Any]], M: list[li
         if speed:
             moving.append(s)
     return moving
-
-
-def _store(
-    target: Sparse, matrix: DomainMatrix, rows: list[int], cols: list[int], convert: Callable[[Any], Element]
-) -> None:
-    for (i, j), v in matrix.to_dok().items():
-        if v:
-            target[(rows[i], cols[j])] = convert(v)

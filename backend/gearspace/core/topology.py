@@ -54,6 +54,8 @@ def _number_to_json(value: sympy.Rational | None) -> int | float:
 
 @dataclass(frozen=True)
 class RigidShaft:
+    """A rigid shaft: a state (its speed), with an ``inertia`` and a ``damping`` to ground."""
+
     id: str
     inertia: Parameter
     damping: Parameter
@@ -66,6 +68,9 @@ class RigidShaft:
 
 @dataclass(frozen=True)
 class FlexibleShaft:
+    """A flexible shaft between the rigid shafts ``a`` and ``b``: a state (its torsion phi_a - phi_b),
+    with a ``stiffness`` and a ``damping``."""
+
     id: str
     a: str
     b: str
@@ -80,6 +85,8 @@ class FlexibleShaft:
 
 @dataclass(frozen=True)
 class Ground:
+    """Holds the rigid ``shaft`` still (a constraint ``w = 0``)."""
+
     id: str
     shaft: str
     label: str | None = None
@@ -91,6 +98,9 @@ class Ground:
 
 @dataclass(frozen=True)
 class SpurGear:
+    """A spur gear pair between the rigid shafts ``primary`` and ``secondary`` (a constraint
+    ``z_p w_p + z_s w_s = 0``: external gears turn in opposite directions)."""
+
     id: str
     primary: str
     secondary: str
@@ -161,6 +171,8 @@ class Clutch:
 
 @dataclass(frozen=True)
 class TorqueInput:
+    """An input torque on the rigid ``shaft`` (one input of u)."""
+
     id: str
     shaft: str
     label: str | None = None
@@ -172,6 +184,8 @@ class TorqueInput:
 
 @dataclass(frozen=True)
 class SpeedSensor:
+    """Measures the speed of the rigid ``shaft`` (one output of y)."""
+
     id: str
     shaft: str
     label: str | None = None
@@ -183,6 +197,8 @@ class SpeedSensor:
 
 @dataclass(frozen=True)
 class TorsionSensor:
+    """Measures the torsion of the flexible shaft ``flexible_shaft`` (one output of y)."""
+
     id: str
     flexible_shaft: str
     label: str | None = None
@@ -220,6 +236,29 @@ def connections(component: Component) -> list[tuple[str, str]]:
 
 @dataclass(frozen=True)
 class Topology:
+    """A checked drivetrain: made by :func:`gearspace.load` from a document, never invalid.
+
+    Attributes
+    ----------
+    components : tuple of Component
+        In document order.
+    name, description : str or None
+        The document's texts.
+    state_priority : tuple of str
+        The states the user put first (the rest follow in document order).
+    layout : mapping
+        The editor's positions, by component id.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> topology = gearspace.load("shared-schema/examples/simple_planetary.json")
+    >>> [c.id for c in topology.of_type(gearspace.PlanetaryGear)]
+    ['pg']
+    >>> gearspace.load(topology.to_document()) == topology
+    True
+    """
+
     components: tuple[Component, ...]
     name: str | None = None
     description: str | None = None
@@ -234,9 +273,11 @@ class Topology:
         return {c.id: c for c in self.components}
 
     def by_id(self, component_id: str) -> Component:
+        """The component with this id (``KeyError`` when there is none)."""
         return self._index[component_id]
 
     def of_type(self, cls: type[C]) -> list[C]:
+        """The components of one class (``RigidShaft``, ``Clutch``, ...), in document order."""
         return [c for c in self.components if isinstance(c, cls)]
 
     def to_document(self, *, layout: bool = True, labels: bool = True) -> dict[str, Any]:

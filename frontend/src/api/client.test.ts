@@ -59,7 +59,7 @@ describe('POST /model', () => {
     vi.stubGlobal('fetch', vi.fn(() => Promise.resolve(new Response(JSON.stringify(answer), { status: 200 }))));
     const result = await api.model(doc, { symbolic: true });
     expect(result.symbolic_form).toBe('compact');
-    expect(result.definitions?.[0]?.coordinates).toEqual(['a', 'b']);
+    expect(result.definitions[0]?.coordinates).toEqual(['a', 'b']);
   });
 
   it('503 worker_failed', async () => {

@@ -1,7 +1,7 @@
 // The Gearspace HTTP API (same origin; the Vite dev server proxies /api).
 import type {
   DraftDocument,
-  ErrorResponse,
+  ErrorBody,
   ModelResponse,
   PresetSummary,
   SymbolicForm,
@@ -13,7 +13,7 @@ export const API_BASE = '/api/v1';
 export type ApiFailure =
   | { kind: 'aborted' }
   | { kind: 'network'; message: string }
-  | { kind: 'http'; status: number; body: ErrorResponse }
+  | { kind: 'http'; status: number; body: ErrorBody }
   | { kind: 'bad_response'; status: number; message: string };
 
 export class ApiError extends Error {
@@ -38,7 +38,7 @@ export function describeFailure(f: ApiFailure): string {
   }
 }
 
-function isErrorResponse(v: unknown): v is ErrorResponse {
+function isErrorResponse(v: unknown): v is ErrorBody {
   return (
     typeof v === 'object' &&
     v !== null &&

@@ -13,8 +13,9 @@ import {
   type OnDelete,
 } from '@xyflow/react';
 import { useCallback, useEffect, useRef, type DragEvent } from 'react';
-import { COMPONENT_DEFS, isComponentType } from '../model/components';
+import { COMPONENT_DEFS, connectedIds, isComponentType } from '../model/components';
 import type { GearNode, WireEdge as WireEdgeType } from '../model/document';
+import { dropMessage, planDrop, type DropNode } from '../model/drop';
 import { editorStore, useEditor } from '../store/hooks';
 import { ComponentNode } from './ComponentNode';
 import { WireEdge } from './WireEdge';
@@ -46,6 +47,9 @@ const onDelete: OnDelete<GearNode, WireEdgeType> = ({ nodes, edges }) => {
   );
 };
 
+// the captions hang about 35 px under the lowest nodes (at least 9.5 px text, see styles.css)
+const FIT_PADDING = { x: 0.15, top: 0.1, bottom: '44px' } as const;
+
 export function Canvas() {
   const nodes = useEditor((s) => s.nodes);
   const edges = useEditor((s) => s.edges);
@@ -53,12 +57,14 @@ export function Canvas() {
   const onEdgesChange = useEditor((s) => s.onEdgesChange);
   const onConnect = useEditor((s) => s.onConnect);
   const addComponent = useEditor((s) => s.addComponent);
+  const showMessage = useEditor((s) => s.showMessage);
   const loadPreset = useEditor((s) => s.loadPreset);
   const fitRequest = useEditor((s) => s.fitRequest);
   const focusRequest = useEditor((s) => s.focusRequest);
   const flow = useReactFlow<GearNode, WireEdgeType>();
   // The minimap only where it does not cover much of a small canvas.
-  const roomy = useFlowStore((s) => s.width >= 700 && s.height >= 480);
+  // (not at 1280 x 720 with both side panels open: it would cover the captions of the lowest nodes)
+  const roomy = useFlowStore((s) => s.width >= 900 && s.height >= 480);
 
   // Fit once every node has been measured (right after a load they have no size yet), also at
   // start (a restored drawing). Not xyflow's fitView prop: it fits to the nodes measured first,
@@ -78,7 +84,8 @@ export function Canvas() {
     }
     if (!nodes.every((n) => n.measured?.width && n.measured.height)) return;
     pendingFit.current = 0;
-    void flow.fitView({ padding: 0.15, duration: 200, maxZoom: 1.25 });
+    // more room below: the captions (ids, labels) hang under the nodes and are not in their boxes
+    void flow.fitView({ padding: FIT_PADDING, duration: 200, maxZoom: 1.25 });
   }, [nodes, fitRequest, flow]);
 
   useEffect(() => {
@@ -113,10 +120,27 @@ export function Canvas() {
       const type = event.dataTransfer.getData(DRAG_MIME);
       if (!isComponentType(type)) return;
       event.preventDefault();
-      const at = flow.screenToFlowPosition({ x: event.clientX, y: event.clientY });
-      addComponent(type, { at: { x: Math.round(at.x / 10) * 10, y: Math.round(at.y / 10) * 10 } });
+      const point = flow.screenToFlowPosition({ x: event.clientX, y: event.clientY });
+      // A sensor, torque input or ground dropped onto a shaft goes next to it, wired to it.
+      const targets: DropNode[] = editorStore
+        .getState()
+        .nodes.filter((n) => !n.hidden)
+        .map((n) => ({
+          id: n.id,
+          component: n.data.component,
+          position: n.position,
+          width: n.measured?.width,
+          height: n.measured?.height,
+        }));
+      const plan = planDrop(type, point, targets);
+      const id = addComponent(type, plan.connectTo ? { at: plan.at, connectTo: plan.connectTo } : { at: plan.at });
+      const added = editorStore.getState().nodes.find((n) => n.id === id)?.data.component;
+      const wired = plan.connectTo !== undefined && added !== undefined && connectedIds(added).includes(plan.connectTo.shaft);
+      // (a refused wire has left its reason as the message already)
+      const text = plan.connectTo && !wired ? null : dropMessage(plan, id);
+      if (text !== null) showMessage({ kind: 'info', text });
     },
-    [flow, addComponent],
+    [flow, addComponent, showMessage],
   );
 
   return (
@@ -159,7 +183,7 @@ export function Canvas() {
         ariaLabelConfig={{ 'node.a11yDescription.default': 'Press Enter to select, Delete to remove.' }}
       >
         <Background variant={BackgroundVariant.Dots} gap={20} size={1.2} color="#cbd5e1" />
-        <Controls position="bottom-left" />
+        <Controls position="bottom-left" fitViewOptions={{ padding: FIT_PADDING, duration: 200, maxZoom: 1.25 }} />
         {roomy ? (
         <MiniMap
           position="bottom-right"

@@ -18,9 +18,9 @@ function DefinitionRow({ def }: { def: Definition }) {
   const entry = useMemo(() => entryInfo(def.latex, def.symbolic), [def]);
   const caption = definitionCaption(def);
   // det M_q is the name itself (the contract), or, when the service says so, an expression of it
-  const scaled = def.determinant_latex !== undefined && def.determinant !== def.name;
+  const scaled = def.determinant !== def.name;
   return (
-    <div className="gs-def" data-definition={def.name} title={def.description ?? caption}>
+    <div className="gs-def" data-definition={def.name} title={def.description || caption}>
       <dt>
         <span className="gs-visually-hidden">{caption}</span>
         <span aria-hidden="true" className="gs-def__name">
@@ -43,7 +43,7 @@ function DefinitionRow({ def }: { def: Definition }) {
           {def.coordinates.length ? <span className="gs-def__cluster">cluster: {def.coordinates.join(', ')}</span> : null}
           {scaled ? (
             <span className="gs-def__det">
-              <Tex tex={`\\det M_{q} = ${def.determinant_latex ?? ''}`} fallback={`det M_q = ${def.determinant ?? ''}`} />
+              <Tex tex={`\\det M_{q} = ${def.determinant_latex}`} fallback={`det M_q = ${def.determinant}`} />
             </span>
           ) : null}
         </span>

@@ -3,6 +3,7 @@ import { useEditor } from '../store/hooks';
 export function MessageBar() {
   const message = useEditor((s) => s.message);
   const showMessage = useEditor((s) => s.showMessage);
+  const downloadUnreadable = useEditor((s) => s.downloadUnreadableAutosave);
   if (!message) return null;
   return (
     <div
@@ -11,6 +12,11 @@ export function MessageBar() {
       data-testid="message"
     >
       <span>{message.text}</span>
+      {message.action === 'download-unreadable-autosave' ? (
+        <button type="button" className="gs-button gs-button--small" onClick={downloadUnreadable}>
+          Download it
+        </button>
+      ) : null}
       <button
         type="button"
         className="gs-button gs-button--small"

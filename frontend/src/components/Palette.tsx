@@ -4,6 +4,7 @@ import { COMPONENT_DEFS, PALETTE_ORDER } from '../model/components';
 import type { ComponentType } from '../model/types';
 import { useEditor } from '../store/hooks';
 import { DRAG_MIME } from './Canvas';
+import { PanelToggle } from './Panels';
 import { ComponentSymbol, NODE_SIZE } from './symbols';
 
 const GROUPS: { title: string; category: string }[] = [
@@ -15,6 +16,8 @@ const GROUPS: { title: string; category: string }[] = [
 
 export function Palette() {
   const addComponent = useEditor((s) => s.addComponent);
+  const open = useEditor((s) => s.panels.palette);
+  const togglePanel = useEditor((s) => s.togglePanel);
   const flow = useReactFlow();
 
   const addAtFreeSpot = (type: ComponentType) => {
@@ -33,8 +36,20 @@ export function Palette() {
   };
 
   return (
-    <nav className="gs-palette" aria-label="Component palette">
-      <h2 className="gs-panel-title">Components</h2>
+    <nav className={`gs-palette${open ? '' : ' gs-palette--collapsed'}`} aria-label="Component palette">
+      <div className="gs-palette__head">
+        <h2 className="gs-panel-title">Components</h2>
+        <PanelToggle
+          expanded={open}
+          controls="gs-palette-body"
+          name="components"
+          side="left"
+          onToggle={() => {
+            togglePanel('palette');
+          }}
+        />
+      </div>
+      <div className="gs-palette__body" id="gs-palette-body" hidden={!open}>
       <p className="gs-hint">Drag onto the canvas, or click (or Enter) to add.</p>
       {GROUPS.map((group) => (
         <div key={group.category} className="gs-palette__group" role="group" aria-label={group.title}>
@@ -64,6 +79,7 @@ export function Palette() {
           </div>
         </div>
       ))}
+      </div>
     </nav>
   );
 }

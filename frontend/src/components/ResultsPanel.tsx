@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useState, type PointerEvent } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEvent } from 'react';
 import { modelKey } from '../model/document';
 import { displayNumber, matrixNameLatex, toJson, toLatex, toNumpy, vectorLatex } from '../model/format';
 import { referencedDefinitions, sizeHint } from '../model/latex';
@@ -7,8 +7,10 @@ import type { Definition, DraftDocument, MatrixName, MatrixOut, ModelResponse, S
 import { TOO_MUCH_SYMBOLIC, type Display, type ResultsTab } from '../store/editor';
 import { useEditor } from '../store/hooks';
 import { preloadTex } from '../tex/render';
+import { clampResultsHeight, resultsHeight as resultsHeightOf, resultsHeightBounds, splitterKey } from '../model/view';
 import { CopyButton, useCopy } from './actions';
 import { Definitions } from './Definitions';
+import { fitSoon, selectHasResults, shownResultsView, useSplitter, useWindowSize } from './Panels';
 import { ColumnHead, SymbolicMatrix } from './MatrixView';
 import { DiagnosticList } from './ProblemsPanel';
 import { Tex, usePendingTypeset } from './Tex';
@@ -169,7 +171,7 @@ function Summary({ result }: { result: ModelResponse }) {
     <p className="gs-results__summary" data-testid="results-summary">
       <strong>{result.dof}</strong> generalized coordinate{result.dof === 1 ? '' : 's'} q = ({result.coordinates.join(', ')})
       · inputs u = ({list(result.inputs)}) · outputs y = ({list(result.outputs)}) · constraints: {result.constraints.length}
-      {result.definitions?.length
+      {result.definitions.length
         ? ` · symbolic form: compact (${String(result.definitions.length)} named subexpression${result.definitions.length === 1 ? '' : 's'})`
         : ''}
     </p>
@@ -196,7 +198,7 @@ function ExpandedDownload({ result }: { result: ModelResponse }) {
   const cancel = useEditor((s) => s.cancelExpanded);
   const hasSymbolic = useMemo(() => Object.values(result.matrices).some((m) => m.latex !== null), [result]);
   if (!hasSymbolic) return null;
-  const compact = (result.definitions?.length ?? 0) > 0;
+  const compact = result.definitions.length > 0;
   return (
     <div className="gs-results__actions" data-testid="expanded-download">
       {expanded.status === 'running' ? (
@@ -355,8 +357,19 @@ export function ResultsPanel() {
   const currentKey = useMemo(() => modelKey(present), [present]);
   const pendingCount = useEditor((s) => Object.keys(s.pendingInputs).length);
   const decimalsChoice = useEditor((s) => s.decimals);
-  const [open, setOpen] = useState(true);
-  const [height, setHeight] = useState(() => Math.round(Math.min(window.innerHeight * 0.4, 400)));
+  const hasContent = useEditor(selectHasResults);
+  const view = shownResultsView(
+    useEditor((s) => s.panels.results),
+    hasContent,
+  );
+  const userHeight = useEditor((s) => s.panels.resultsHeight);
+  const setPanels = useEditor((s) => s.setPanels);
+  const setResultsView = useEditor((s) => s.setResultsView);
+  const open = view !== 'collapsed';
+  const room = useResultsRoom();
+  const { height: windowHeight } = useWindowSize();
+  const height = resultsHeightOf({ resultsHeight: userHeight }, room, windowHeight);
+  const bounds = resultsHeightBounds(room);
   const result = compute.result;
   // stale: the drawing changed, or the inspector shows a typed value that is not in it
   const stale = result !== undefined && (compute.resultKey !== currentKey || pendingCount > 0);
@@ -373,7 +386,6 @@ export function ResultsPanel() {
   const activeTab = TABS.find((t) => t.id === tab) ?? TABS[0];
   const statesById = useMemo(() => new Map((result?.states ?? []).map((s) => [s.id, s])), [result]);
 
-  const hasContent = result !== undefined || compute.status === 'running' || compute.status === 'error';
   const sized = open && hasContent;
   const [body, setBody] = useState<HTMLDivElement | null>(null);
   // KaTeX (its CSS and worker) is loaded when results are first shown, not with the editor
@@ -389,51 +401,60 @@ export function ResultsPanel() {
       all,
     );
   }, [result, activeTab]);
-  const requestFit = useEditor((s) => s.requestFit);
-  // Opening the results makes the canvas smaller: fit the drawing into what is left.
+  // Opening or closing the results (or their full view, or back) gives the canvas another size:
+  // fit the drawing into it.
+  const layoutKey = `${String(sized)}:${view}`;
+  const shownAs = useRef(layoutKey);
   useEffect(() => {
-    if (!sized) return;
-    const t = setTimeout(requestFit, 60);
-    return () => {
-      clearTimeout(t);
-    };
-  }, [sized, requestFit]);
-  const clamp = (h: number) => Math.round(Math.min(Math.max(h, 140), window.innerHeight - 220));
-  const onPointerDown = (e: PointerEvent<HTMLDivElement>) => {
-    const startY = e.clientY;
-    const startHeight = height;
-    const target = e.currentTarget;
-    target.setPointerCapture(e.pointerId);
-    const move = (ev: globalThis.PointerEvent) => {
-      setHeight(clamp(startHeight + startY - ev.clientY));
-    };
-    const up = () => {
-      target.removeEventListener('pointermove', move);
-      target.removeEventListener('pointerup', up);
-    };
-    target.addEventListener('pointermove', move);
-    target.addEventListener('pointerup', up);
+    if (layoutKey === shownAs.current) return;
+    shownAs.current = layoutKey;
+    // the full view hides the canvas: it is fitted when it comes back
+    if (layoutKey.endsWith(':full')) return;
+    return fitSoon();
+  }, [layoutKey]);
+  const setHeight = (h: number) => {
+    setPanels({ resultsHeight: clampResultsHeight(h, measureRoom()) });
+  };
+  // the splitter is on the results' top edge: dragging up makes them taller
+  const drag = useSplitter(height, setHeight, (start, _dx, dy) => start - dy);
+  // Escape in the full view goes back to the drawing (not from a text field or a menu)
+  const onSectionKeyDown = (e: KeyboardEvent<HTMLElement>) => {
+    if (e.key !== 'Escape' || view !== 'full' || e.defaultPrevented) return;
+    const t = e.target;
+    if (t instanceof HTMLInputElement && t.type !== 'checkbox' && t.type !== 'radio') return;
+    if (t instanceof HTMLTextAreaElement || t instanceof HTMLSelectElement) return;
+    e.preventDefault();
+    setResultsView('docked');
   };
   return (
     <section
-      className={`gs-results${sized ? '' : ' gs-results--compact'}`}
+      className={`gs-results${sized ? '' : ' gs-results--compact'}${sized && view === 'full' ? ' gs-results--full' : ''}`}
       aria-label="Results"
-      style={sized ? { height } : undefined}
+      data-view={view}
+      style={sized && view === 'docked' ? { height } : undefined}
+      onKeyDown={onSectionKeyDown}
     >
-      {sized ? (
+      {sized && view === 'docked' ? (
         <div
           className="gs-splitter"
           role="separator"
           aria-orientation="horizontal"
           aria-label="Resize results panel"
+          aria-controls="gs-results-body"
           aria-valuenow={height}
-          aria-valuemin={140}
-          aria-valuemax={window.innerHeight - 220}
+          aria-valuemin={bounds.min}
+          aria-valuemax={bounds.max}
           tabIndex={0}
-          onPointerDown={onPointerDown}
+          title="Drag, or arrow keys, to resize; double-click for the default height"
+          onPointerDown={drag.onPointerDown}
+          onDoubleClick={() => {
+            setPanels({ resultsHeight: null });
+          }}
           onKeyDown={(e) => {
-            if (e.key === 'ArrowUp') setHeight(clamp(height + 30));
-            if (e.key === 'ArrowDown') setHeight(clamp(height - 30));
+            const next = splitterKey(e.key, height, resultsHeightBounds(measureRoom()), 'ArrowUp');
+            if (next === null) return;
+            e.preventDefault();
+            setHeight(next);
           }}
         />
       ) : null}
@@ -451,7 +472,7 @@ export function ResultsPanel() {
               className="gs-tab"
               onClick={() => {
                 setTab(t.id);
-                setOpen(true);
+                if (!open) setResultsView('docked');
               }}
             >
               {t.title}
@@ -474,14 +495,42 @@ export function ResultsPanel() {
             </label>
           ))}
         </div>
+        {!open && hasContent ? (
+          <span className="gs-results__brief" data-testid="results-brief">
+            {compute.status === 'running'
+              ? 'Computing…'
+              : compute.status === 'error'
+                ? 'The computation failed.'
+                : result
+                  ? `${String(result.dof)} generalized coordinate${result.dof === 1 ? '' : 's'}${stale ? ' (the drawing changed since)' : ''}`
+                  : ''}
+          </span>
+        ) : null}
         <span className="gs-results__spacer" />
         <TypesetStatus />
+        {hasContent && open ? (
+          <button
+            type="button"
+            className="gs-button gs-button--small"
+            onClick={() => {
+              setResultsView(view === 'full' ? 'docked' : 'full');
+            }}
+            title={
+              view === 'full'
+                ? 'Dock the results under the drawing again (Escape)'
+                : 'The results over the whole editor below the toolbar'
+            }
+          >
+            {view === 'full' ? 'Back to the drawing' : 'Full height'}
+          </button>
+        ) : null}
         <button
           type="button"
           className="gs-button gs-button--small"
           aria-expanded={open}
+          aria-controls="gs-results-body"
           onClick={() => {
-            setOpen(!open);
+            setResultsView(open ? 'collapsed' : 'docked');
           }}
         >
           {open ? 'Hide results' : 'Show results'}
@@ -489,7 +538,7 @@ export function ResultsPanel() {
       </header>
       {open ? (
         <ScrollRootContext.Provider value={body}>
-          <div className="gs-results__body" ref={setBody}>
+          <div className="gs-results__body" id="gs-results-body" ref={setBody}>
             {compute.status === 'running' ? (
               <div className="gs-running" role="status" aria-live="polite" data-testid="computing">
                 <span className="gs-spinner" aria-hidden="true" />
@@ -595,4 +644,33 @@ export function ResultsPanel() {
       ) : null}
     </section>
   );
+}
+
+/** The height below the toolbar and message bar that the canvas and the docked results share. */
+function measureRoom(): number {
+  const main = document.querySelector('.gs-main');
+  const top = main ? main.getBoundingClientRect().top : 100;
+  return Math.max(0, Math.round(window.innerHeight - top));
+}
+
+/** measureRoom(), again when the window or the bars above the canvas change size. */
+function useResultsRoom(): number {
+  const [room, setRoom] = useState(() => measureRoom());
+  useLayoutEffect(() => {
+    const update = () => {
+      setRoom(measureRoom());
+    };
+    update();
+    window.addEventListener('resize', update);
+    const observer = typeof ResizeObserver === 'undefined' ? undefined : new ResizeObserver(update);
+    const main = document.querySelector('.gs-main');
+    const toolbar = document.querySelector('.gs-toolbar');
+    if (main) observer?.observe(main);
+    if (toolbar) observer?.observe(toolbar);
+    return () => {
+      window.removeEventListener('resize', update);
+      observer?.disconnect();
+    };
+  }, []);
+  return room;
 }

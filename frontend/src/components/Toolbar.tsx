@@ -1,21 +1,14 @@
 import { useRef } from 'react';
-import { downloadBlob } from '../download';
-import { graphToDocument, serializeDocument } from '../model/document';
-import { documentFileName } from '../model/files';
 import { canRedo, canUndo } from '../model/history';
-import { editorStore, useEditor } from '../store/hooks';
-
-export function saveDocument() {
-  const { nodes, meta } = editorStore.getState();
-  const doc = graphToDocument(nodes, meta);
-  downloadBlob(new Blob([serializeDocument(doc)], { type: 'application/json' }), documentFileName(doc.name));
-}
+import { useEditor } from '../store/hooks';
 
 export function Toolbar() {
   const presets = useEditor((s) => s.presets);
   const presetsStatus = useEditor((s) => s.presetsStatus);
   const loadPreset = useEditor((s) => s.loadPreset);
   const newDocument = useEditor((s) => s.newDocument);
+  const saveDocument = useEditor((s) => s.saveDocument);
+  const unsaved = useEditor((s) => s.hasUnsavedChanges());
   const openText = useEditor((s) => s.openText);
   const showMessage = useEditor((s) => s.showMessage);
   const undo = useEditor((s) => s.undo);
@@ -91,9 +84,19 @@ export function Toolbar() {
             );
           }}
         />
-        <button type="button" className="gs-button" onClick={saveDocument} title="Download the topology document (JSON)">
+        <button
+          type="button"
+          className="gs-button"
+          onClick={saveDocument}
+          title={unsaved ? 'Download the topology document (JSON): it has changes not saved to a file' : 'Download the topology document (JSON)'}
+          aria-describedby={unsaved ? 'gs-unsaved' : undefined}
+        >
           Save
+          {unsaved ? <span className="gs-unsaved-dot" aria-hidden="true" data-testid="unsaved" /> : null}
         </button>
+        <span id="gs-unsaved" hidden>
+          The drawing has changes not saved to a file.
+        </span>
       </div>
       <div className="gs-toolbar__group" role="group" aria-label="History">
         <button type="button" className="gs-button" onClick={undo} disabled={!undoable} title="Undo (Ctrl+Z)">

@@ -163,7 +163,7 @@ describe('parseDocument (opening a file)', () => {
     [[], /expected a JSON object/],
     [null, /expected a JSON object/],
     [{ components: [] }, /schema_version.*missing/],
-    [{ schema_version: 2, components: [] }, /Unsupported "schema_version" 2/],
+    [{ schema_version: 2, components: [] }, /newer version of Gearspace \(schema_version 2\)/],
     [{ schema_version: 1 }, /"components" must be a list/],
     [{ schema_version: 1, components: [42] }, /Component 1 is not an object/],
     [{ schema_version: 1, components: [{ type: 'ground' }] }, /no valid "id"/],

@@ -7,6 +7,7 @@
 // parseDocument (components without a layout entry get a position, written only once moved).
 import type { Edge, Node } from '@xyflow/react';
 import { COMPONENT_DEFS, ID_PATTERN, isComponentType, portSlots, type Accepts } from './components';
+import { migrate, SCHEMA_VERSION } from './migrate';
 import type { ComponentType, DraftComponent, DraftDocument, LayoutEntry } from './types';
 
 export type GearNodeData = {
@@ -45,7 +46,7 @@ export interface Graph {
 export const TARGET_HANDLE = 'target';
 
 export function emptyDocument(): DraftDocument {
-  return { schema_version: 1, components: [], layout: {} };
+  return { schema_version: SCHEMA_VERSION, components: [], layout: {} };
 }
 
 export function describeComponent(component: DraftComponent): string {
@@ -109,7 +110,7 @@ export function documentToGraph(doc: DraftDocument): Graph {
 
 export function graphToDocument(nodes: readonly GearNode[], meta: DocumentMeta): DraftDocument {
   // Built key by key so that the keys come in the schema's order.
-  const doc = { schema_version: 1 } as DraftDocument;
+  const doc = { schema_version: SCHEMA_VERSION } as DraftDocument;
   if (meta.name !== undefined) doc.name = meta.name;
   if (meta.description !== undefined) doc.description = meta.description;
   doc.components = nodes.map((n) => n.data.component);
@@ -171,28 +172,32 @@ export function modelKey(doc: DraftDocument): string {
 
 // ---- opening a file ------------------------------------------------------------------------
 
-export type ParseResult = { ok: true; doc: DraftDocument } | { ok: false; message: string };
+export type ParseResult =
+  | { ok: true; doc: DraftDocument; /** the older schema_version the document was migrated from */ migratedFrom?: number }
+  | { ok: false; message: string };
 
 function isObject(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
 }
 
 /**
- * Checks the basic shape the editor needs (the service checks the rest): an object with
- * schema_version 1 and a list of components, each with a unique id and a known type.
+ * Checks the basic shape the editor needs (the service checks the rest): an object with a
+ * schema_version this editor reads (an older one is migrated forward) and a list of components,
+ * each with a unique id and a known type.
  */
 export function parseDocument(value: unknown): ParseResult {
   const fail = (message: string): ParseResult => ({ ok: false, message });
   if (!isObject(value)) {
     return fail('This is not a Gearspace topology: expected a JSON object with "schema_version" and "components".');
   }
-  if (value.schema_version !== 1) {
-    return fail(
-      value.schema_version === undefined
-        ? 'This is not a Gearspace topology: "schema_version" is missing (it must be 1).'
-        : `Unsupported "schema_version" ${JSON.stringify(value.schema_version)}: this editor reads version 1.`,
-    );
-  }
+  const migrated = migrate(value);
+  if (!migrated.ok) return fail(migrated.message);
+  return checkShape(migrated.doc, migrated.from);
+}
+
+/** The shape checks of parseDocument, on a document at the current version. */
+function checkShape(value: Record<string, unknown>, from: number): ParseResult {
+  const fail = (message: string): ParseResult => ({ ok: false, message });
   if (!Array.isArray(value.components)) return fail('"components" must be a list of components.');
   if (value.name !== undefined && typeof value.name !== 'string') return fail('"name" must be a text.');
   if (value.description !== undefined && typeof value.description !== 'string') {
@@ -234,11 +239,12 @@ export function parseDocument(value: unknown): ParseResult {
       }
     }
   }
-  return { ok: true, doc: reorderTop(structuredClone(value) as unknown as DraftDocument) };
+  const doc = reorderTop(structuredClone(value) as unknown as DraftDocument);
+  return from === SCHEMA_VERSION ? { ok: true, doc } : { ok: true, doc, migratedFrom: from };
 }
 
 function reorderTop(doc: DraftDocument): DraftDocument {
-  const out = { schema_version: 1 } as DraftDocument;
+  const out = { schema_version: SCHEMA_VERSION } as DraftDocument;
   if (doc.name !== undefined) out.name = doc.name;
   if (doc.description !== undefined) out.description = doc.description;
   out.components = doc.components;
@@ -262,4 +268,20 @@ export function parseDocumentText(text: string): ParseResult {
 /** The document as saved to a file. */
 export function serializeDocument(doc: DraftDocument): string {
   return `${JSON.stringify(doc, null, 2)}\n`;
+}
+
+/**
+ * A short fingerprint of everything a file keeps (layout, labels and names included): equal
+ * fingerprints mean saving again would write the same file. FNV-1a over the JSON, as hex.
+ */
+export function documentFingerprint(doc: DraftDocument): string {
+  const text = JSON.stringify(doc);
+  let h1 = 0x811c9dc5;
+  let h2 = 0x01000193;
+  for (let i = 0; i < text.length; i += 1) {
+    const c = text.charCodeAt(i);
+    h1 = Math.imul(h1 ^ c, 0x01000193) >>> 0;
+    h2 = Math.imul(h2 ^ c, 0x811c9dc5) >>> 0;
+  }
+  return `${h1.toString(16).padStart(8, '0')}${h2.toString(16).padStart(8, '0')}-${String(text.length)}`;
 }

@@ -201,7 +201,7 @@ const DEFS: Definition[] = [
   },
   { name: 'Delta_2', symbolic: 'J_a + J_b', latex: 'J_{a} + J_{b}', coordinates: ['a'] },
   { name: 'Delta_12', symbolic: 'J_c', latex: 'J_{c}', coordinates: [] },
-];
+].map((d) => ({ ...d, determinant: d.name, determinant_latex: d.latex, description: `det M_q of ${d.name}` }));
 
 describe('definitions (the compact form)', () => {
   it('names as LaTeX and as text', () => {
@@ -222,8 +222,8 @@ describe('definitions (the compact form)', () => {
     const [first] = DEFS;
     if (!first) throw new Error('no fixture');
     expect(definitionCaption(first)).toBe('Δ₁ = det M_q (cluster: input, output, sun12, ring1)');
-    expect(definitionCaption({ name: 'Delta_12', coordinates: [] })).toBe('Δ₁₂ = det M_q');
-    expect(definitionCaption({ name: 'S_1', coordinates: ['a'] })).toBe('S₁ (cluster: a)');
+    expect(definitionCaption({ name: 'Delta_12', coordinates: [], determinant: 'Delta_12' })).toBe('Δ₁₂ = det M_q');
+    expect(definitionCaption({ name: 'S_1', coordinates: ['a'], determinant: 'S_1' })).toBe('S₁ (cluster: a)');
     expect(definitionCaption({ name: 'Delta_1', coordinates: ['w1'], determinant: 'Delta_1/z_is**2' })).toBe(
       'Δ₁ (cluster: w1): det M_q = Delta_1/z_is**2',
     );

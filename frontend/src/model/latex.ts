@@ -344,7 +344,7 @@ export function isClusterDeterminant(name: string): boolean {
 export function definitionCaption(def: Pick<Definition, 'name' | 'coordinates' | 'determinant'>): string {
   const name = symbolText(def.name);
   const cluster = def.coordinates.length ? ` (cluster: ${def.coordinates.join(', ')})` : '';
-  if (def.determinant !== undefined && def.determinant !== def.name) return `${name}${cluster}: det M_q = ${def.determinant}`;
+  if (def.determinant !== def.name) return `${name}${cluster}: det M_q = ${def.determinant}`;
   return isClusterDeterminant(def.name) ? `${name} = det M_q${cluster}` : `${name}${cluster}`;
 }
 

@@ -6,13 +6,14 @@ import {
   footprintRect,
   layoutPositions,
   needsLayout,
+  shouldWrap,
   withPositions,
   type Positions,
 } from './layout';
 import { example, exampleNames } from './testing';
 import type { DraftComponent, DraftDocument } from './types';
 
-/** benchmarks/cases.py chain(n): shafts joined alternately by flexible shafts and spur gears. */
+/** tests/cases.py chain(n): shafts joined alternately by flexible shafts and spur gears. */
 function chain(n: number): DraftDocument {
   const components: DraftComponent[] = [];
   for (let i = 1; i <= n; i += 1) components.push({ id: `s${i}`, type: 'rigid_shaft', inertia: 0.1, damping: 0.01 });
@@ -91,6 +92,42 @@ describe('automatic layout', () => {
     expect(at(positions, 'T_in').y).toBeLessThan(s1.y);
     expect(Math.abs(at(positions, 'n_out').x - s8.x)).toBeLessThan(1);
     expect(at(positions, 'n_out').y).toBeGreaterThan(s8.y);
+  });
+
+  it('cuts a chain too long for one row into rows read like text, nothing overlapping', async () => {
+    const n = 100;
+    const doc = chain(n);
+    const positions = await layoutPositions(doc);
+    expect(overlapping(doc, positions)).toEqual([]);
+    const shafts = Array.from({ length: n }, (_, i) => at(positions, `s${i + 1}`));
+    const rows = [...new Set(shafts.map((p) => p.y))].sort((a, b) => a - b);
+    expect(rows.length).toBeGreaterThan(4);
+    // reading order (top row first, left to right in a row) is chain order
+    const reading = shafts
+      .map((p, i) => ({ ...p, i }))
+      .sort((a, b) => a.y - b.y || a.x - b.x)
+      .map((p) => p.i);
+    expect(reading).toEqual(Array.from({ length: n }, (_, i) => i));
+    // every connector lies in its row between the shafts it joins (a row break: left of the next)
+    for (let i = 1; i < n; i += 1) {
+      const connector = at(positions, i % 2 === 1 ? `f${i}` : `g${i}`);
+      const [left, right] = [shafts[i - 1], shafts[i]];
+      if (left?.y === right?.y) {
+        expect(connector.x).toBeGreaterThan(left?.x ?? Infinity);
+        expect(connector.x).toBeLessThan(right?.x ?? -Infinity);
+      }
+    }
+    const xs = Object.values(positions).map((p) => p.x);
+    const ys = Object.values(positions).map((p) => p.y);
+    const [width, height] = [Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)];
+    expect(width / height).toBeLessThan(3);
+    expect(shouldWrap(width, height)).toBe(false);
+  });
+
+  it('wraps only drawings much wider than a large screen', () => {
+    expect(shouldWrap(1845, 90)).toBe(false); // a chain of 8 stays one row
+    expect(shouldWrap(7500, 90)).toBe(true);
+    expect(shouldWrap(3000, 1400)).toBe(false); // wide and high: the 10-speed's shape
   });
 
   it('is deterministic', async () => {

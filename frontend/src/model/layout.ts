@@ -350,10 +350,34 @@ function elk() {
   return elkPromise;
 }
 
-/** Lay the document out with ELK: the canvas position of every component. */
+/**
+ * A drawing this much wider than high (and wider than a large screen) is cut into rows: a chain
+ * of 100 shafts in one row cannot be read at any zoom.
+ */
+export const WRAP_WIDTH = 2600;
+export const WRAP_ASPECT = 4;
+/** Wrapped drawings aim at the shape of a wide screen (ELK's graph wrapping, width/height). */
+export const WRAP_OPTIONS: Record<string, string> = {
+  'elk.layered.wrapping.strategy': 'MULTI_EDGE',
+  'elk.aspectRatio': '1.6',
+};
+
+/** Does a laid-out drawing of this size read better cut into rows? */
+export function shouldWrap(width: number, height: number): boolean {
+  return width > WRAP_WIDTH && width > WRAP_ASPECT * Math.max(height, 1);
+}
+
+/**
+ * Lay the document out with ELK: the canvas position of every component. Along the power flow
+ * in one row; a row too long for the screen is cut into rows that read like lines of text
+ * (left to right, then the next row from the left).
+ */
 export async function layoutPositions(doc: DraftDocument): Promise<Positions> {
   const layout = buildLayoutGraph(doc);
   const engine = await elk();
   const result = await engine.layout(layout.graph);
-  return positionsFromLayout(layout, result);
+  if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return positionsFromLayout(layout, result);
+  const wrapped = buildLayoutGraph(doc);
+  wrapped.graph.layoutOptions = { ...wrapped.graph.layoutOptions, ...WRAP_OPTIONS };
+  return positionsFromLayout(wrapped, await engine.layout(wrapped.graph));
 }

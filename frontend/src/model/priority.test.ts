@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { moveInOrder, moveState, priorityFromOrder, stateOrder } from './priority';
+import { moveInOrder, moveState, placeInOrder, placeState, priorityFromOrder, stateOrder } from './priority';
 import { example } from './testing';
 
 const paper = example('paper_fig3');
@@ -50,6 +50,32 @@ describe('state priority', () => {
       const order = [...ids.slice(k), ...ids.slice(0, k)];
       const prio = priorityFromOrder(order, paper.components);
       expect(stateOrder(paper.components, prio).map((s) => s.id)).toEqual(order);
+    }
+  });
+
+  it('places a state at an index (a drop in the list), clamped', () => {
+    expect(placeInOrder(['a', 'b', 'c', 'd'], 'd', 0)).toEqual(['d', 'a', 'b', 'c']);
+    expect(placeInOrder(['a', 'b', 'c', 'd'], 'a', 2)).toEqual(['b', 'c', 'a', 'd']);
+    expect(placeInOrder(['a', 'b', 'c', 'd'], 'b', 1)).toEqual(['a', 'b', 'c', 'd']);
+    expect(placeInOrder(['a', 'b', 'c'], 'a', 9)).toEqual(['b', 'c', 'a']);
+    expect(placeInOrder(['a', 'b', 'c'], 'c', -4)).toEqual(['c', 'a', 'b']);
+    expect(placeInOrder(['a', 'b'], 'x', 0)).toEqual(['a', 'b']);
+    expect(placeInOrder(['a', 'b'], 'b', Number.NaN)).toEqual(['a', 'b']);
+  });
+
+  it('writes the state_priority of a drop: fs to the top, w3 to the second place, w1 back to its default', () => {
+    // x = w1 w4 w5 w2 w3 fs
+    expect(placeState(paper.components, paper.state_priority, 'fs', 0)).toEqual(['fs', 'w1', 'w4', 'w5']);
+    expect(placeState(paper.components, paper.state_priority, 'w3', 1)).toEqual(['w1', 'w3', 'w4', 'w5']);
+    expect(placeState(paper.components, ['w4'], 'w4', 3)).toEqual([]);
+    expect(placeState(paper.components, paper.state_priority, 'w1', 0)).toEqual(['w1', 'w4', 'w5']);
+    expect(placeState(paper.components, paper.state_priority, 'nope', 0)).toEqual(['w1', 'w4', 'w5']);
+    // a drop one place down is the same as the down button
+    for (const s of stateOrder(paper.components, paper.state_priority)) {
+      const i = stateOrder(paper.components, paper.state_priority).findIndex((e) => e.id === s.id);
+      expect(placeState(paper.components, paper.state_priority, s.id, i + 1)).toEqual(
+        moveState(paper.components, paper.state_priority, s.id, 1),
+      );
     }
   });
 });

@@ -72,3 +72,21 @@ export function moveState(
   const order = stateOrder(components, statePriority).map((s) => s.id);
   return priorityFromOrder(moveInOrder(order, id, delta), components);
 }
+
+/** The order with `id` put at index `toIndex` (clamped); unchanged if `id` is not in it. */
+export function placeInOrder(order: readonly string[], id: string, toIndex: number): string[] {
+  const from = order.indexOf(id);
+  if (from < 0 || !Number.isFinite(toIndex)) return [...order];
+  return moveInOrder(order, id, Math.round(toIndex) - from);
+}
+
+/** state_priority after putting one state at index `toIndex` of x (a drag and drop in the list). */
+export function placeState(
+  components: readonly DraftComponent[],
+  statePriority: readonly string[] | undefined,
+  id: string,
+  toIndex: number,
+): string[] {
+  const order = stateOrder(components, statePriority).map((s) => s.id);
+  return priorityFromOrder(placeInOrder(order, id, toIndex), components);
+}

@@ -152,7 +152,7 @@ export type ComponentType =
  */
 export interface TopologyDocument {
   /**
-   * Version of this document format. Always 1 for this schema; later versions are migrated forward by the service, never silently reinterpreted.
+   * Version of this document format: 1 for this schema. Documents of an older version are migrated forward step by step (gearspace.migrate in the engine, migrate() in the editor; shared-schema/migrations.json has the cases) before they are checked; a newer version is refused, never silently reinterpreted.
    */
   schema_version: 1;
   /**

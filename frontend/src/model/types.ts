@@ -1,6 +1,7 @@
 // Editor-side types. The topology types themselves are generated from the shared schema
 // (topology.generated.ts); the editor works on "drafts" of them, in which a port that is not
 // connected yet is simply absent (the service reports it as missing_port).
+import type * as Api from '../api/openapi.generated';
 import type * as Generated from './topology.generated';
 
 export type ComponentType = Generated.ComponentType;
@@ -28,48 +29,38 @@ export interface DraftDocument {
   layout?: Record<string, LayoutEntry | undefined>;
 }
 
-// ---- API response shapes (backend/gearspace/api/models.py) -------------------------------
+// ---- API response shapes: generated from the service's OpenAPI spec ------------------------
+// (src/api/openapi.generated.ts from ../shared-schema/openapi.json; `npm run check:types` fails
+// when either is stale), so the editor follows every change of the service's answers.
 
-export interface Diagnostic {
-  code: string;
-  severity: 'error' | 'warning';
-  message: string;
-  components: string[];
-  path: string;
-}
-
-export interface ValidateResponse {
-  valid: boolean;
-  errors: Diagnostic[];
-  warnings: Diagnostic[];
-}
-
-export interface StateOut {
-  id: string;
-  kind: 'speed' | 'torsion';
-  label: string | null;
-}
-
-export interface InputOut {
-  id: string;
-  kind: 'torque' | 'clutch';
-  label: string | null;
-}
-
-export interface OutputOut {
-  id: string;
-  kind: 'speed' | 'torsion';
-  target: string;
-  label: string | null;
-}
-
-export interface MatrixOut {
-  rows: string[];
-  cols: string[];
-  symbolic: string[][] | null;
-  latex: string | null;
-  numeric: (number | null)[][] | null;
-}
+/** Codes of the diagnostics the editor makes itself (a value typed into a field it does not accept). */
+export type EditorDiagnosticCode = 'invalid_input';
+/** A diagnostic of the service, or one of the editor's own. */
+export type Diagnostic = Omit<Api.DiagnosticOut, 'code'> & { code: Api.Code | EditorDiagnosticCode };
+export type ValidateResponse = Api.ValidateResponse;
+export type StateOut = Api.StateOut;
+export type InputOut = Api.InputOut;
+export type OutputOut = Api.OutputOut;
+export type MatrixOut = Api.MatrixOut;
+/**
+ * A name used in the compact symbolic form, e.g. Delta_1: the determinant of the mass matrix M_q
+ * of one rigid cluster of shafts, whose coordinates are listed.
+ */
+export type Definition = Api.DefinitionOut;
+export type ErrorResponse = Api.ErrorResponse;
+/**
+ * An error body as the editor reads it: a service newer than the editor may send a code this
+ * editor does not know (shown as "refused (code)"), and request_id is only there to be quoted.
+ */
+export type ErrorBody = Omit<ErrorResponse, 'code' | 'request_id' | 'errors' | 'warnings'> & {
+  code: Api.ErrorCode | (string & Record<never, never>);
+  request_id?: string;
+  errors?: Diagnostic[] | null;
+  warnings?: Diagnostic[] | null;
+};
+export type ErrorCode = Api.ErrorCode;
+export type DiagnosticCode = Api.Code;
+export type PresetSummary = Api.PresetSummary;
 
 export const MATRIX_NAMES = [
   'M_bar',
@@ -89,49 +80,7 @@ export const MATRIX_NAMES = [
 export type MatrixName = (typeof MATRIX_NAMES)[number];
 
 /** How the symbolic matrices are written (issue 7). */
-export type SymbolicForm = 'compact' | 'expanded';
+export type SymbolicForm = Api.ModelResponse['symbolic_form'];
 
-/**
- * A name used in the compact symbolic form, e.g. Delta_1: the determinant of the mass matrix M_q
- * of one rigid cluster of shafts, whose coordinates are listed.
- */
-export interface Definition {
-  name: string;
-  /** sympy text of the value */
-  symbolic: string;
-  latex: string;
-  coordinates: string[];
-  /** optional: det M_q of the cluster in terms of the name (e.g. Delta_1/z_is**2), when not the name itself */
-  determinant?: string;
-  determinant_latex?: string;
-  /** optional: the service's sentence about the definition */
-  description?: string;
-}
-
-export interface ModelResponse {
-  /** compact (the default): A and B use the names of `definitions`; absent from older services */
-  symbolic_form?: SymbolicForm;
-  /** empty for the expanded form or when nothing is named; absent from older services */
-  definitions?: Definition[];
-  states: StateOut[];
-  coordinates: string[];
-  inputs: InputOut[];
-  outputs: OutputOut[];
-  constraints: string[];
-  dof: number;
-  warnings: Diagnostic[];
-  matrices: Partial<Record<MatrixName, MatrixOut>>;
-}
-
-export interface ErrorResponse {
-  code: string;
-  message: string;
-  errors?: Diagnostic[] | null;
-  warnings?: Diagnostic[] | null;
-}
-
-export interface PresetSummary {
-  id: string;
-  name: string;
-  description: string;
-}
+/** The answer of POST /model; the spec's matrices are a map, the editor knows their names. */
+export type ModelResponse = Omit<Api.ModelResponse, 'matrices'> & { matrices: Partial<Record<MatrixName, MatrixOut>> };

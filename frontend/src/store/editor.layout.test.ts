@@ -1,28 +1,14 @@
 // The store's automatic layout: layout-less documents are laid out before they are shown, and
 // Tidy layout is one undo step. The layout itself is faked here (src/model/layout.test.ts tests
 // the real one).
-import { describe, expect, it, vi } from 'vitest';
-import type { Api } from '../api/client';
+import { describe, expect, it } from 'vitest';
 import type { Positions } from '../model/layout';
 import { example } from '../model/testing';
-import type { DraftDocument, ModelResponse, ValidateResponse } from '../model/types';
-import { AUTOSAVE_KEY, createEditorStore, type StorageLike } from './editor';
+import type { DraftDocument } from '../model/types';
+import { AUTOSAVE_KEY, createEditorStore } from './editor';
+import { fakeApi, memoryStorage } from './testing';
 
-function memoryStorage(initial: Record<string, string> = {}): StorageLike & { data: Record<string, string> } {
-  const data = { ...initial };
-  return { data, getItem: (k) => data[k] ?? null, setItem: (k, v) => void (data[k] = v) };
-}
 
-function fakeApi(): Api {
-  const ok: ValidateResponse = { valid: true, errors: [], warnings: [] };
-  return {
-    presets: vi.fn(() => Promise.resolve([])),
-    preset: vi.fn(() => Promise.resolve(example('paper_fig3'))),
-    validate: vi.fn(() => Promise.resolve(ok)),
-    model: vi.fn(() => Promise.resolve({ coordinates: [], matrices: {} } as unknown as ModelResponse)),
-    modelFile: vi.fn(() => Promise.resolve(new Blob(['{}']))),
-  };
-}
 
 /** A layout that answers when told to: every component in a diagonal. */
 function controlledLayout() {

@@ -3,24 +3,10 @@ import { ApiError, type Api } from '../api/client';
 import { graphToDocument } from '../model/document';
 import { example, exampleText } from '../model/testing';
 import type { ModelResponse, ValidateResponse } from '../model/types';
-import { AUTOSAVE_KEY, createEditorStore, explainFailure, TOO_MUCH_SYMBOLIC, type StorageLike } from './editor';
+import { AUTOSAVE_KEY, createEditorStore, explainFailure, TOO_MUCH_SYMBOLIC } from './editor';
+import { fakeApi, memoryStorage } from './testing';
 
-function memoryStorage(initial: Record<string, string> = {}): StorageLike & { data: Record<string, string> } {
-  const data = { ...initial };
-  return { data, getItem: (k) => data[k] ?? null, setItem: (k, v) => void (data[k] = v) };
-}
 
-function fakeApi(overrides: Partial<Api> = {}): Api {
-  const ok: ValidateResponse = { valid: true, errors: [], warnings: [] };
-  return {
-    presets: vi.fn(() => Promise.resolve([{ id: 'paper_fig3', name: 'Paper', description: '' }])),
-    preset: vi.fn(() => Promise.resolve(example('paper_fig3'))),
-    validate: vi.fn(() => Promise.resolve(ok)),
-    model: vi.fn(() => Promise.resolve({ coordinates: [], matrices: {} } as unknown as ModelResponse)),
-    modelFile: vi.fn(() => Promise.resolve(new Blob(['{}'], { type: 'application/json' }))),
-    ...overrides,
-  };
-}
 
 function setup(api = fakeApi(), storage = memoryStorage()) {
   const store = createEditorStore({ api, storage, validateDelayMs: 300 });
@@ -190,7 +176,7 @@ describe('editor store', () => {
             body: {
               code: 'invalid_topology',
               message: 'bad',
-              errors: [{ code: 'x', severity: 'error', message: 'm', components: ['w1'], path: '' }],
+              errors: [{ code: 'missing_port', severity: 'error', message: 'm', components: ['w1'], path: '' }],
               warnings: [],
             },
           }),
@@ -208,7 +194,7 @@ describe('editor store', () => {
     expect(s().compute.status).toBe('done');
     expect(s().compute.result?.coordinates).toEqual(['w1']);
     await s().runCompute();
-    expect(s().compute.error).toMatchObject({ code: 'invalid_topology', diagnostics: [{ code: 'x' }] });
+    expect(s().compute.error).toMatchObject({ code: 'invalid_topology', diagnostics: [{ code: 'missing_port' }] });
     await s().runCompute();
     expect(s().compute.error).toMatchObject({ title: 'The computation took too long', message: 'took longer' });
     await s().runCompute();

@@ -19,6 +19,7 @@ import {
 import { checkConnection, shaftsForPort, type ConnectionRequest } from '../model/connections';
 import { firstTarget, stepTarget, targetOrder } from '../model/keyboard';
 import {
+  documentFingerprint,
   documentToGraph,
   edgesFromNodes,
   emptyDocument,
@@ -27,16 +28,17 @@ import {
   modelKey,
   parseDocument,
   parseDocumentText,
+  serializeDocument,
   withComponent,
   type DocumentMeta,
   type GearNode,
   type WireEdge,
 } from '../model/document';
 import { downloadBlob } from '../download';
-import { expandedFileName } from '../model/files';
+import { documentFileName, expandedFileName } from '../model/files';
 import * as hist from '../model/history';
 import { layoutPositions, needsLayout, withPositions, type Positions } from '../model/layout';
-import { moveState } from '../model/priority';
+import { moveState, placeState } from '../model/priority';
 import { severityByComponent, type Severity } from '../model/problems';
 import {
   pendingDiagnostics,
@@ -47,6 +49,7 @@ import {
   type PendingInputs,
 } from '../model/inputs';
 import { makeAllSymbolic } from '../model/symbolic';
+import { parseView, serializeView, VIEW_KEY, type PanelsView, type ResultsView } from '../model/view';
 import type {
   ComponentType,
   Diagnostic,
@@ -137,6 +140,23 @@ export function explainFailure(failure: ApiFailure): ComputeError {
 export interface Message {
   kind: 'error' | 'info';
   text: string;
+  /** A button the message offers (the one action so far: download the autosave kept aside). */
+  action?: 'download-unreadable-autosave';
+}
+
+/** An autosave the editor could not read at start: kept aside in storage, never overwritten. */
+export interface UnreadableAutosave {
+  /** the storage key it was copied to (null: the copy failed, so autosave is off until it is downloaded) */
+  key: string | null;
+  text: string;
+  reason: string;
+}
+
+/** A New, preset or file about to replace a drawing with changes not saved to a file. */
+export interface ReplaceRequest {
+  /** what replaces the drawing, in words: "a new drawing", "the preset …", "rav.json" */
+  what: string;
+  proceed: () => void;
 }
 
 /** A wire being made with the keyboard: from a port, to the picked one of the shafts it may take. */
@@ -174,10 +194,17 @@ export interface EditorState {
   presetsStatus: 'idle' | 'loading' | 'ready' | 'error';
   /** Incremented to ask the canvas to fit the view. */
   fitRequest: number;
+  /** The panels: open or collapsed, docked or full results, sizes (persisted under VIEW_KEY). */
+  panels: PanelsView;
   /** Asks the canvas to center on a component. */
   focusRequest: { id: string; n: number } | null;
   /** The wire being made with the keyboard (Enter on a port handle), if any. */
   keyConnect: KeyConnect | null;
+  /** documentFingerprint of the drawing as last saved, opened, loaded or started (null: none). */
+  savedFingerprint: string | null;
+  /** Waiting for the user: replace a drawing that has unsaved changes? */
+  replaceRequest: ReplaceRequest | null;
+  unreadableAutosave: UnreadableAutosave | null;
 
   onNodesChange: (changes: NodeChange<GearNode>[]) => void;
   onEdgesChange: (changes: EdgeChange<WireEdge>[]) => void;
@@ -190,7 +217,15 @@ export interface EditorState {
   stepKeyConnect: (delta: number) => void;
   finishKeyConnect: () => void;
   cancelKeyConnect: () => void;
-  addComponent: (type: ComponentType, where?: { at?: XY; near?: XY }) => string;
+  /**
+   * Add a component (selected) at `at`, or at a free spot near `near`; with `connectTo`, its port
+   * is wired to that shaft in the same undo step (unwired, with the reason as a message, if the
+   * shaft cannot take it).
+   */
+  addComponent: (
+    type: ComponentType,
+    where?: { at?: XY; near?: XY; connectTo?: { port: string; shaft: string } },
+  ) => string;
   deleteElements: (nodeIds: readonly string[], edgeIds: readonly string[]) => void;
   deleteSelection: () => void;
   updateComponent: (id: string, update: (c: DraftComponent) => DraftComponent, mergeKey?: string) => void;
@@ -202,11 +237,21 @@ export interface EditorState {
   makeAllSymbolic: () => number;
   setDecimals: (value: boolean | null) => void;
   moveState: (id: string, delta: number) => void;
+  /** Put a state at index `toIndex` of x (a drop in the priority list): one undo step. */
+  placeState: (id: string, toIndex: number) => void;
   select: (ids: readonly string[]) => void;
   undo: () => void;
   redo: () => void;
+  /** New, preset and Open ask first (replaceRequest) when the drawing has unsaved changes. */
   newDocument: () => void;
   loadDocument: (doc: DraftDocument) => void;
+  /** Download the drawing as a JSON file; it counts as saved. */
+  saveDocument: () => void;
+  /** Does the drawing have changes that were not saved to a file? */
+  hasUnsavedChanges: () => boolean;
+  /** The answer to replaceRequest: replace, save first then replace, or keep the drawing. */
+  answerReplace: (answer: 'replace' | 'save' | 'cancel') => void;
+  downloadUnreadableAutosave: () => void;
   loadPresets: () => Promise<void>;
   loadPreset: (id: string) => Promise<void>;
   openText: (text: string, fileName: string) => void;
@@ -221,6 +266,10 @@ export interface EditorState {
   showMessage: (message: Message | null) => void;
   /** Ask the canvas to fit the view (e.g. after it was resized). */
   requestFit: () => void;
+  /** Change the panels' view (persisted); sizes are clamped by the components that measure the window. */
+  setPanels: (patch: Partial<PanelsView>) => void;
+  togglePanel: (panel: 'palette' | 'side') => void;
+  setResultsView: (view: ResultsView) => void;
   /** Validate the present document (at start, or to retry after a network error). */
   revalidate: () => void;
   /** Lay the drawing out automatically (ELK), as one undo step. */
@@ -249,19 +298,75 @@ export interface EditorDeps {
 }
 
 export const AUTOSAVE_KEY = 'gearspace.editor.document';
+/** The fingerprint of the drawing as last saved (so a reload still knows what is saved). */
+export const SAVED_KEY = 'gearspace.editor.saved';
+/** Prefix of the keys that unreadable autosaves are kept under (with the time they were found). */
+export const UNREADABLE_PREFIX = 'gearspace.editor.unreadable.';
 
 export type EditorStore = StoreApi<EditorState>;
 
-function restoreDocument(storage: StorageLike | undefined): DraftDocument | null {
-  if (!storage) return null;
+interface Restored {
+  doc: DraftDocument | null;
+  savedFingerprint: string | null;
+  unreadable: UnreadableAutosave | null;
+}
+
+/**
+ * The autosaved drawing. One that cannot be read (damaged, or written by a newer Gearspace) is
+ * copied aside under UNREADABLE_PREFIX + the time, to be reported and offered for download:
+ * the empty drawing that replaces it never overwrites it silently.
+ */
+function restoreDocument(storage: StorageLike | undefined, now: number): Restored {
+  const none: Restored = { doc: null, savedFingerprint: null, unreadable: null };
+  if (!storage) return none;
+  let text: string | null;
+  let saved: string | null = null;
   try {
-    const text = storage.getItem(AUTOSAVE_KEY);
-    if (!text) return null;
-    const parsed = parseDocumentText(text);
-    return parsed.ok ? parsed.doc : null;
+    text = storage.getItem(AUTOSAVE_KEY);
+    saved = storage.getItem(SAVED_KEY);
   } catch {
-    return null;
+    return none;
   }
+  if (!text) return { ...none, savedFingerprint: saved };
+  const parsed = parseDocumentText(text);
+  if (parsed.ok) return { doc: parsed.doc, savedFingerprint: saved, unreadable: null };
+  let key: string | null = `${UNREADABLE_PREFIX}${new Date(now).toISOString()}`;
+  try {
+    storage.setItem(key, text);
+  } catch {
+    key = null;
+  }
+  return { doc: null, savedFingerprint: null, unreadable: { key, text, reason: parsed.message } };
+}
+
+function unreadableMessage(u: UnreadableAutosave): Message {
+  const kept = u.key
+    ? `It is kept aside in this browser's storage (${u.key}), not overwritten`
+    : 'It could not be copied aside (storage full), so autosave is off until you download it';
+  return {
+    kind: 'error',
+    text: `The autosaved drawing could not be read: ${u.reason} ${kept}. You start with an empty drawing.`,
+    action: 'download-unreadable-autosave',
+  };
+}
+
+function restorePanels(storage: StorageLike | undefined): PanelsView {
+  try {
+    return parseView(storage?.getItem(VIEW_KEY));
+  } catch {
+    return parseView(null);
+  }
+}
+
+// Documents are immutable values: a fingerprint is computed once per document.
+const fingerprints = new WeakMap<DraftDocument, string>();
+function fingerprintOf(doc: DraftDocument): string {
+  let f = fingerprints.get(doc);
+  if (f === undefined) {
+    f = documentFingerprint(doc);
+    fingerprints.set(doc, f);
+  }
+  return f;
 }
 
 function selectedEdgeIds(edges: readonly WireEdge[]): Set<string> {
@@ -294,7 +399,8 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
   // Counts the documents loaded: a layout that comes back after another load is dropped.
   let loadSeq = 0;
 
-  const initialDoc = restoreDocument(deps.storage) ?? emptyDocument();
+  const restored = restoreDocument(deps.storage, now());
+  const initialDoc = restored.doc ?? emptyDocument();
   const initialGraph = documentToGraph(initialDoc);
   // A restored drawing without positions stays hidden until it is laid out (no flash of the row).
   const initialLayout = needsLayout(initialDoc);
@@ -302,6 +408,8 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
 
   const store = createStore<EditorState>()((set, get) => {
     const autosave = (doc: DraftDocument) => {
+      // an unreadable autosave that could not be copied aside is not overwritten
+      if (get().unreadableAutosave?.key === null) return;
       try {
         deps.storage?.setItem(AUTOSAVE_KEY, JSON.stringify(doc));
       } catch {
@@ -398,8 +506,19 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
       return (id: string) => map.get(id);
     };
 
+    /** `doc` (the drawing shown) counts as saved: New, a preset, a file opened or saved. */
+    const markSaved = (doc: DraftDocument) => {
+      const savedFingerprint = fingerprintOf(doc);
+      set({ savedFingerprint });
+      try {
+        deps.storage?.setItem(SAVED_KEY, savedFingerprint);
+      } catch {
+        // storage unavailable: the fingerprint lasts until the page is closed
+      }
+    };
+
     /** Show a loaded document (one undo step), with `message` in the message bar. */
-    const showLoaded = (doc: DraftDocument, message: Message | null) => {
+    const showLoaded = (doc: DraftDocument, message: Message | null, saved: boolean) => {
       computeController?.abort();
       expandedController?.abort();
       const graph = documentToGraph(doc);
@@ -415,6 +534,7 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
         message,
         pendingInputs: {},
       });
+      if (saved) markSaved(doc);
       refreshSeverity();
       autosave(doc);
       scheduleValidation(doc);
@@ -426,24 +546,52 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
      * autosaved as shown. The previous drawing stays until then (a few ms; the first layout
      * also loads elkjs); if the layout fails, the components are shown in a row.
      */
-    const openDocument = (doc: DraftDocument, message: Message | null = null) => {
+    const openDocument = (doc: DraftDocument, message: Message | null = null, saved = false) => {
       loadSeq += 1;
       const seq = loadSeq;
       if (!needsLayout(doc)) {
-        showLoaded(doc, message);
+        showLoaded(doc, message, saved);
         return;
       }
       layout(doc).then(
         (positions) => {
-          if (seq === loadSeq) showLoaded(withPositions(doc, positions), message);
+          if (seq === loadSeq) showLoaded(withPositions(doc, positions), message, saved);
         },
         () => {
-          if (seq === loadSeq) showLoaded(doc, message);
+          if (seq === loadSeq) showLoaded(doc, message, saved);
         },
       );
     };
+    /** Load a document programmatically (no question asked): it counts as saved. */
     const loadDocument = (doc: DraftDocument) => {
-      openDocument(doc);
+      openDocument(doc, null, true);
+    };
+
+    /** Run `proceed` now, or after the user agrees when the drawing has unsaved changes. */
+    const guardReplace = (what: string, proceed: () => void) => {
+      if (get().hasUnsavedChanges()) set({ replaceRequest: { what, proceed } });
+      else proceed();
+    };
+
+    /** Replace the drawing by `doc` (New, a preset, a file): it counts as saved. */
+    const replaceWith = (doc: DraftDocument, message: Message | null = null) => {
+      openDocument(doc, message, true);
+    };
+
+    const fetchPreset = async (id: string) => {
+      try {
+        const value = await api.preset(id);
+        const parsed = parseDocument(value);
+        if (!parsed.ok) {
+          set({ message: { kind: 'error', text: `The preset "${id}" could not be read: ${parsed.message}` } });
+          return;
+        }
+        replaceWith(parsed.doc);
+      } catch (e) {
+        set({
+          message: { kind: 'error', text: `The preset "${id}" could not be loaded: ${e instanceof Error ? e.message : String(e)}` },
+        });
+      }
     };
 
     if (initialLayout) {
@@ -478,12 +626,16 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
       includeSymbolic: true,
       resultsTab: 'state-space',
       display: 'symbolic',
-      message: null,
+      message: restored.unreadable ? unreadableMessage(restored.unreadable) : null,
       presets: [],
       presetsStatus: 'idle',
       fitRequest: 0,
+      panels: restorePanels(deps.storage),
       focusRequest: null,
       keyConnect: null,
+      savedFingerprint: restored.doc ? restored.savedFingerprint : documentFingerprint(initialDoc),
+      replaceRequest: null,
+      unreadableAutosave: restored.unreadable,
 
       onNodesChange: (changes) => {
         const kept = changes.filter((c) => c.type !== 'remove');
@@ -594,7 +746,15 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
             where.near ?? { x: 0, y: 0 },
           );
         const position = { x: Math.round(at.x), y: Math.round(at.y) };
-        const node = makeNode(createComponent(type, id), position, { selected: true });
+        let component = createComponent(type, id);
+        if (where.connectTo) {
+          const { port, shaft } = where.connectTo;
+          const map = new Map([...nodes.map((n) => [n.id, n.data.component] as const), [id, component] as const]);
+          const check = checkConnection((k) => map.get(k), { source: id, sourceHandle: port, target: shaft, targetHandle: null });
+          if (check.ok) component = setPort(component, port, shaft);
+          else set({ message: { kind: 'error', text: check.reason } });
+        }
+        const node = makeNode(component, position, { selected: true });
         const next = [...nodes.map((n) => (n.selected ? { ...n, selected: false } : n)), node];
         commitGraph(next, get().meta);
         return id;
@@ -705,6 +865,12 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
         commitGraph(get().nodes, { ...get().meta, statePriority });
       },
 
+      placeState: (id, toIndex) => {
+        const components = get().nodes.map((n) => n.data.component);
+        const statePriority = placeState(components, get().meta.statePriority, id, toIndex);
+        commitGraph(get().nodes, { ...get().meta, statePriority });
+      },
+
       select: (ids) => {
         const wanted = new Set(ids);
         const nodes = get().nodes.map((n) => {
@@ -730,9 +896,49 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
         if (history !== get().history) showDocument(history.present, history);
       },
 
-      newDocument: () => loadDocument(emptyDocument()),
+      newDocument: () => {
+        guardReplace('a new, empty drawing', () => {
+          replaceWith(emptyDocument());
+        });
+      },
 
       loadDocument,
+
+      saveDocument: () => {
+        const doc = get().history.present;
+        saveFile(new Blob([serializeDocument(doc)], { type: 'application/json' }), documentFileName(doc.name));
+        markSaved(doc);
+      },
+
+      hasUnsavedChanges: () => {
+        const doc = get().history.present;
+        if (doc.components.length === 0 && doc.name === undefined && doc.description === undefined) return false;
+        return fingerprintOf(doc) !== get().savedFingerprint;
+      },
+
+      answerReplace: (answer) => {
+        const request = get().replaceRequest;
+        if (!request) return;
+        set({ replaceRequest: null });
+        if (answer === 'cancel') return;
+        if (answer === 'save') get().saveDocument();
+        request.proceed();
+      },
+
+      downloadUnreadableAutosave: () => {
+        const u = get().unreadableAutosave;
+        if (!u) return;
+        const stamp = new Date(now()).toISOString().replace(/[:.]/g, '-');
+        saveFile(new Blob([u.text], { type: 'application/json' }), `gearspace-unreadable-autosave-${stamp}.json`);
+        const message: Message = {
+          kind: 'info',
+          text: u.key
+            ? `Downloaded the unreadable autosave (it stays kept aside as ${u.key}).`
+            : 'Downloaded the unreadable autosave; autosave is on again.',
+        };
+        set({ unreadableAutosave: u.key ? u : null, message });
+        if (!u.key) autosave(get().history.present);
+      },
 
       loadPresets: async () => {
         set({ presetsStatus: 'loading' });
@@ -745,19 +951,13 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
       },
 
       loadPreset: async (id) => {
-        try {
-          const value = await api.preset(id);
-          const parsed = parseDocument(value);
-          if (!parsed.ok) {
-            set({ message: { kind: 'error', text: `The preset "${id}" could not be read: ${parsed.message}` } });
-            return;
-          }
-          loadDocument(parsed.doc);
-        } catch (e) {
-          set({
-            message: { kind: 'error', text: `The preset "${id}" could not be loaded: ${e instanceof Error ? e.message : String(e)}` },
-          });
+        const name = get().presets.find((p) => p.id === id)?.name ?? id;
+        // asked before the preset is fetched: keeping the drawing costs no request
+        if (get().hasUnsavedChanges()) {
+          set({ replaceRequest: { what: `the preset "${name}"`, proceed: () => void fetchPreset(id) } });
+          return;
         }
+        await fetchPreset(id);
       },
 
       openText: (text, fileName) => {
@@ -768,7 +968,14 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
           });
           return;
         }
-        openDocument(parsed.doc, { kind: 'info', text: `Opened ${fileName}.` });
+        const migrated =
+          parsed.migratedFrom === undefined
+            ? ''
+            : ` It was written in schema_version ${String(parsed.migratedFrom)} and is shown migrated to version ${String(parsed.doc.schema_version)}; Save writes the new version.`;
+        const doc = parsed.doc;
+        guardReplace(fileName, () => {
+          replaceWith(doc, { kind: 'info', text: `Opened ${fileName}.${migrated}` });
+        });
       },
 
       runCompute: async () => {
@@ -863,6 +1070,21 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
       setDisplay: (display) => set({ display }),
       showMessage: (message) => set({ message }),
       requestFit: () => set({ fitRequest: get().fitRequest + 1 }),
+      setPanels: (patch) => {
+        const panels = { ...get().panels, ...patch };
+        set({ panels });
+        try {
+          deps.storage?.setItem(VIEW_KEY, serializeView(panels));
+        } catch {
+          // storage full or refused: the view is only not remembered
+        }
+      },
+      togglePanel: (panel) => {
+        get().setPanels({ [panel]: !get().panels[panel] });
+      },
+      setResultsView: (view) => {
+        get().setPanels({ results: view });
+      },
       tidyLayout: async () => {
         const doc = get().history.present;
         if (doc.components.length === 0) return;

@@ -1,25 +1,14 @@
 // The store's pending inputs (values the inspector did not accept), Compute's refusal, stale
 // errors and "Make all parameters symbolic".
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { ApiError, type Api } from '../api/client';
+import { ApiError } from '../api/client';
 import { pendingKey, type PendingInput } from '../model/inputs';
 import { modelKey } from '../model/document';
 import { parameterSummary } from '../model/symbolic';
 import { example } from '../model/testing';
-import type { ModelResponse, ValidateResponse } from '../model/types';
 import { createEditorStore } from './editor';
+import { fakeApi } from './testing';
 
-function fakeApi(overrides: Partial<Api> = {}): Api {
-  const ok: ValidateResponse = { valid: true, errors: [], warnings: [] };
-  return {
-    presets: vi.fn(() => Promise.resolve([])),
-    preset: vi.fn(() => Promise.resolve(example('paper_fig3'))),
-    validate: vi.fn(() => Promise.resolve(ok)),
-    model: vi.fn(() => Promise.resolve({ coordinates: [], matrices: {} } as unknown as ModelResponse)),
-    modelFile: vi.fn(() => Promise.resolve(new Blob(['{}']))),
-    ...overrides,
-  };
-}
 
 function setup(api = fakeApi()) {
   const store = createEditorStore({ api, validateDelayMs: 300 });
@@ -84,6 +73,7 @@ describe('pending inputs', () => {
     s().undo();
     s().setPendingInput(pendingKey('w1', 'inertia', 'value'), abc);
     s().newDocument();
+    s().answerReplace('replace');
     expect(s().pendingInputs).toEqual({});
     await vi.runAllTimersAsync();
   });

@@ -1,19 +1,11 @@
 // Wiring without a mouse: the inspector's port choice and the keyboard connection on a port handle.
-import { describe, expect, it, vi } from 'vitest';
-import type { Api } from '../api/client';
+import { describe, expect, it } from 'vitest';
 import { graphToDocument } from '../model/document';
-import type { ModelResponse, ValidateResponse } from '../model/types';
 import { createEditorStore } from './editor';
+import { fakeApi } from './testing';
 
 function setup() {
-  const ok: ValidateResponse = { valid: true, errors: [], warnings: [] };
-  const api: Api = {
-    presets: vi.fn(() => Promise.resolve([])),
-    preset: vi.fn(() => Promise.reject(new Error('none'))),
-    validate: vi.fn(() => Promise.resolve(ok)),
-    model: vi.fn(() => Promise.resolve({ coordinates: [], matrices: {} } as unknown as ModelResponse)),
-    modelFile: vi.fn(() => Promise.resolve(new Blob(['{}']))),
-  };
+  const api = fakeApi();
   let t = 0;
   const store = createEditorStore({ api, now: () => (t += 5000), validateDelayMs: 300 });
   const s = () => store.getState();

@@ -106,3 +106,27 @@ def planetary_ladder(n_sets: int) -> dict[str, Any]:
         )
     components.append({"id": "T_in", "type": "torque_input", "ports": {"shaft": "s0"}})
     return {"schema_version": 1, "name": f"ladder of {n_sets} planetary sets", "components": components}
+
+
+# Published gears of the shipped transmissions (engaged shift elements, ratio input/output speed).
+RAVIGNEAUX_GEARS = {
+    "1st": ({"K1", "B2"}, 78 / 34),
+    "2nd": ({"K1", "B1"}, (78 / 34) * (1 - (1 - 34 / 78) * 78 / 116)),
+    "3rd": ({"K1", "K2"}, 1.0),
+    "4th": ({"K2", "B1"}, 78 / 116),
+    "R": ({"K3", "B2"}, -78 / 38),
+}
+
+# Published ZF 8HP70 ratios (teeth 48/96, 48/96, 69/111, 23/85) and shift-element table.
+EIGHT_SPEED_GEARS = {
+    "1": ("ABC", 4.6957),
+    "2": ("ABE", 3.1304),
+    "3": ("BCE", 2.1039),
+    "4": ("BDE", 1.6667),
+    "5": ("BCD", 1.2845),
+    "6": ("CDE", 1.0000),
+    "7": ("ACD", 0.8392),
+    "8": ("ADE", 0.6667),
+    "R": ("ABD", -3.2968),
+}
+SHIFT_ELEMENTS = {"A": "brake_A", "B": "brake_B", "C": "clutch_C", "D": "clutch_D", "E": "clutch_E"}
