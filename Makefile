@@ -10,7 +10,7 @@ EDITOR_SOURCES := $(shell find $(FRONTEND)/src $(FRONTEND)/public $(FRONTEND)/sc
 	$(FRONTEND)/index.html $(FRONTEND)/vite.config.ts $(FRONTEND)/tsconfig.json shared-schema/topology.schema.json \
 	shared-schema/openapi.json
 
-.PHONY: run demo test lint typecheck unit e2e frontend-check editor chromium bench load setup clean openapi
+.PHONY: run demo test lint typecheck unit e2e frontend-check editor chromium bench load setup clean openapi generate
 
 setup: $(STAMP)
 
@@ -51,6 +51,15 @@ typecheck: setup
 openapi: setup $(NODE_STAMP)
 	$(BIN)/gearspace openapi -o shared-schema/openapi.json
 	cd $(FRONTEND) && npm run gen:api
+
+# Everything generated from shared-schema/topology.schema.json: the engine's component table
+# (backend/gearspace/core/component_table.py), the editor's types and component table
+# (frontend/src/model/*.generated.ts) and the OpenAPI spec that embeds the schema. Tests fail when
+# one is stale: tests/test_component_table.py, npm run check:types, tests/api/test_endpoints.py.
+generate: setup $(NODE_STAMP)
+	$(BIN)/python -m gearspace.core._gen_table
+	cd $(FRONTEND) && npm run gen:types
+	$(MAKE) openapi
 
 frontend-check: $(NODE_STAMP)
 	cd $(FRONTEND) && npm run check:types && npm run lint && npm run typecheck && npm test

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import copy
 import json
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
 import sympy as sp
+
+import gearspace
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "shared-schema" / "examples"
@@ -22,6 +25,30 @@ def assert_same(actual: sp.MatrixBase, expected: sp.MatrixBase) -> None:
     assert actual.shape == expected.shape, f"shape {actual.shape} != {expected.shape}"
     difference = (sp.Matrix(actual) - sp.Matrix(expected)).applyfunc(sp.cancel)
     assert difference.is_zero_matrix, f"\nactual   {actual}\nexpected {expected}\ndiff     {difference}"
+
+
+def in_gear(doc: dict[str, Any], engaged: set[str]) -> dict[str, Any]:
+    """A copy of ``doc`` with exactly the clutches in ``engaged`` engaged."""
+    doc = copy.deepcopy(doc)
+    for c in doc["components"]:
+        if c["type"] == "clutch":
+            c["engaged"] = c["id"] in engaged
+    return doc
+
+
+def speed_ratio(model: gearspace.Model, inp: str, out: str) -> Fraction:
+    """w_in / w_out, exactly, from the engine's J_x: the one kinematic coordinate of a
+    transmission in gear (the tests' one ratio helper; checks that must not trust the engine's
+    null space compare its J_x with hand-derived constraints instead, tests/test_schema.py)."""
+    assert model.dof == 1, model.coordinates
+    speeds = motion(model)
+    return speeds[inp] / speeds[out]
+
+
+def motion(model: gearspace.Model, coordinate: int = 0) -> dict[str, Fraction]:
+    """Every state's value along one column of J_x (the motion where that coordinate is 1)."""
+    jx = model.J_x.exact
+    return {s.id: Fraction(str(jx[i, coordinate])) for i, s in enumerate(model.states)}
 
 
 def shaft(cid: str, inertia: Any = 1, damping: Any = 0) -> dict[str, Any]:

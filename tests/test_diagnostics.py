@@ -66,6 +66,14 @@ def test_invalid_json(tmp_path: Path) -> None:
     assert "broken.json" in info.value.errors[0].message
 
 
+def test_a_path_that_cannot_be_a_file() -> None:
+    # A null byte makes the OS refuse the path with ValueError, not OSError (found by test_properties).
+    assert [d.code for d in gearspace.validate("\x00")] == [Code.INVALID_DOCUMENT]
+    with pytest.raises(gearspace.TopologyError) as info:
+        gearspace.build_model("a\x00.json")
+    assert [d.code for d in info.value.errors] == [Code.INVALID_DOCUMENT]
+
+
 def test_not_an_object() -> None:
     only_error([1, 2], Code.INVALID_DOCUMENT)
     only_error(document("not a component"), Code.INVALID_DOCUMENT, path="/components/0")

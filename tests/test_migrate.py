@@ -40,8 +40,10 @@ def test_shared_case(case: dict[str, Any]) -> None:
 
 
 def test_a_newer_document_says_to_update() -> None:
-    with pytest.raises(gearspace.TopologyError, match="newer version of Gearspace"):
+    with pytest.raises(gearspace.TopologyError, match="newer version of Gearspace") as info:
         gearspace.migrate({"schema_version": SCHEMA_VERSION + 1, "components": []})
+    (d,) = info.value.diagnostics
+    assert (d.code.value, d.path) == ("unsupported_schema_version", "/schema_version")
 
 
 @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.json")), ids=lambda p: p.stem)

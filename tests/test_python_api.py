@@ -253,13 +253,13 @@ def test_bad_numbers_are_diagnosed(teeth: Any, code: str) -> None:
 
 def test_bad_number_messages() -> None:
     (huge,) = gearspace.validate(_gear_doc(10**5000))
-    assert "about 5000 digits" in huge.message
+    assert huge.code.value == "parameter_too_large" and "about 5000 digits" in huge.message
     (boolean,) = gearspace.validate(_gear_doc(np.bool_(True)))
-    assert "not true/false" in boolean.message
+    assert boolean.code.value == "invalid_parameter" and "not true/false" in boolean.message
     (negative,) = gearspace.validate(_gear_doc(12, inertia=np.float32(-0.5)))
     assert negative.code.value == "negative_parameter" and "is -0.5:" in negative.message
     (half,) = gearspace.validate(_gear_doc(fractions.Fraction(25, 2)))
-    assert "is 25/2:" in half.message
+    assert half.code.value == "invalid_teeth_count" and "is 25/2:" in half.message
 
 
 def test_whole_numbers_of_other_types_are_teeth() -> None:

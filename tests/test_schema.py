@@ -18,9 +18,12 @@ from typing import Any
 
 import jsonschema
 import pytest
+import sympy as sp
 from jsonschema.exceptions import best_match
 
+import gearspace
 from tests.cases import EIGHT_SPEED_GEARS, RAVIGNEAUX_GEARS, SHIFT_ELEMENTS
+from tests.helpers import in_gear, motion, speed_ratio
 
 SCHEMA_DIR = Path(__file__).resolve().parents[1] / "shared-schema"
 SCHEMA_PATH = SCHEMA_DIR / "topology.schema.json"
@@ -31,6 +34,27 @@ SHAFT_TYPES = {"rigid_shaft", "flexible_shaft"}
 
 def load(path: Path) -> Any:
     return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _ref(node: dict[str, Any]) -> str:
+    return str(node.get("$ref") or node.get("items", {}).get("$ref", ""))
+
+
+# What the checks below read from the schema itself (its x-gearspace annotations): the kind of
+# shaft each port names, and which fields are parameters.
+_DEFS = load(SCHEMA_PATH)["$defs"]
+PORT_TARGETS: dict[str, dict[str, str]] = {
+    t: {n: p["x-gearspace-target"] for n, p in _DEFS[t]["properties"].get("ports", {}).get("properties", {}).items()}
+    for t in _DEFS["component_type"]["enum"]
+}
+PARAMETER_FIELDS: list[str] = list(
+    dict.fromkeys(
+        name
+        for t in _DEFS["component_type"]["enum"]
+        for name, node in _DEFS[t]["properties"].items()
+        if "x-gearspace-parameter-kind" in _DEFS.get(_ref(node).removeprefix("#/$defs/"), {})
+    )
+)
 
 
 @pytest.fixture(scope="module")
@@ -84,6 +108,14 @@ def test_optional_id_matches_id(schema: dict[str, Any]) -> None:
     ident, optional = schema["$defs"]["id"], schema["$defs"]["optional_id"]
     assert (optional["pattern"], optional["maxLength"]) == (ident["pattern"], ident["maxLength"])
     assert optional["type"] == ["string", "null"]
+
+
+def test_the_annotations_name_the_parameters_and_port_targets() -> None:
+    assert PARAMETER_FIELDS == [
+        "inertia", "damping", "stiffness", "teeth_primary", "teeth_secondary", "teeth_sun", "teeth_ring", "teeth_planets",
+    ]  # fmt: skip
+    assert PORT_TARGETS["torsion_sensor"] == {"flexible_shaft": "flexible_shaft"}
+    assert PORT_TARGETS["planetary_gear"] == dict.fromkeys(("sun", "ring", "carrier", "planets"), "rigid_shaft")
 
 
 def test_every_component_type_is_dispatched(schema: dict[str, Any]) -> None:
@@ -149,7 +181,7 @@ def port_refs(component: dict[str, Any]) -> Iterator[tuple[str, str, set[str]]]:
     """(port name, referenced id, allowed target types) for every connected port."""
     ports = component.get("ports", {})
     for name, value in ports.items():
-        allowed = {"flexible_shaft"} if component["type"] == "torsion_sensor" else {"rigid_shaft"}
+        allowed = {PORT_TARGETS[component["type"]][name]}
         if name == "planets":
             for i, planet in enumerate(value):
                 if planet is not None:
@@ -208,10 +240,11 @@ def cross_reference_problems(doc: dict[str, Any]) -> list[str]:
 
 
 def _parameters(component: dict[str, Any]) -> Iterator[Any]:
-    for key in ("inertia", "damping", "stiffness", "teeth_primary", "teeth_secondary", "teeth_sun", "teeth_ring"):
-        if key in component:
+    for key in PARAMETER_FIELDS:
+        if key == "teeth_planets":
+            yield from component.get(key, [])
+        elif key in component:
             yield component[key]
-    yield from component.get("teeth_planets", [])
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
@@ -319,54 +352,36 @@ def speed_constraints(doc: dict[str, Any], engaged: set[str] | None = None) -> t
     return shafts, rows
 
 
-def null_space(rows: list[list[Fraction]], n: int) -> list[list[Fraction]]:
-    """Exact null-space basis (one vector per free column) by Gauss-Jordan elimination."""
-    m = [r[:] for r in rows]
-    pivots: list[int] = []
-    rank = 0
-    for j in range(n):
-        pivot = next((i for i in range(rank, len(m)) if m[i][j] != 0), None)
-        if pivot is None:
-            continue
-        m[rank], m[pivot] = m[pivot], m[rank]
-        m[rank] = [v / m[rank][j] for v in m[rank]]
-        for i in range(len(m)):
-            if i != rank and m[i][j] != 0:
-                f = m[i][j]
-                m[i] = [a - f * b for a, b in zip(m[i], m[rank], strict=True)]
-        pivots.append(j)
-        rank += 1
-    basis = []
-    for free in (j for j in range(n) if j not in pivots):
-        v = [Fraction(0)] * n
-        v[free] = Fraction(1)
-        for i, pj in enumerate(pivots):
-            v[pj] = -m[i][free]
-        basis.append(v)
-    return basis
-
-
-def ratio(doc: dict[str, Any], engaged: set[str] | None, inp: str, out: str) -> float:
+def ratio(doc: dict[str, Any], engaged: set[str] | None, inp: str, out: str) -> Fraction:
+    """w_in / w_out from the engine (tests/helpers.py), after checking the engine's motion
+    against the constraints derived here by hand (Willis equation, spur gears, clutches): the
+    examples' ratios do not rest on the engine's null space alone."""
+    model = gearspace.build_model(doc if engaged is None else in_gear(doc, engaged), symbolic=False)
     shafts, rows = speed_constraints(doc, engaged)
-    basis = null_space(rows, len(shafts))
-    assert len(basis) == 1, f"{len(basis)} kinematic degrees of freedom with {sorted(engaged or [])}"
-    v = basis[0]
-    return float(v[shafts.index(inp)] / v[shafts.index(out)])
+    speeds = motion(model)
+    assert all(sum(k * speeds[s] for k, s in zip(r, shafts, strict=True)) == 0 for r in rows)
+    assert sp.Matrix(rows).rank() == len(shafts) - 1, "not one kinematic degree of freedom"
+    return speed_ratio(model, inp, out)
 
 
 def test_paper_fig3_kinematics() -> None:
     doc = load(SCHEMA_DIR / "examples" / "paper_fig3.json")
     shafts, rows = speed_constraints(doc)
-    assert len(null_space(rows, len(shafts))) == 3  # omega_1, omega_4, omega_5 (eq. 44)
+    assert len(shafts) - sp.Matrix(rows).rank() == 3  # omega_1, omega_4, omega_5 (eq. 44)
     # wheels at rest, w1 = 41: w2 = -13 from the spur gear (eq. 17), w3 = 0 from the differential (eq. 43)
     w = {s: Fraction(0) for s in shafts}
     w["w1"], w["w2"] = Fraction(41), Fraction(-13)
     assert all(sum(k * w[s] for k, s in zip(r, shafts, strict=True)) == 0 for r in rows)
+    # the engine's motions satisfy the same hand-derived constraints
+    model = gearspace.build_model(doc, symbolic=False)
+    for k, q in enumerate(model.coordinates):
+        speeds = motion(model, k)
+        assert all(sum(c * speeds[s] for c, s in zip(r, shafts, strict=True)) == 0 for r in rows), q
 
 
 def test_simple_planetary_ratio() -> None:
     doc = load(SCHEMA_DIR / "examples" / "simple_planetary.json")
-    assert ratio(doc, None, "sun", "carrier") == pytest.approx(1 + 78 / 30)
+    assert ratio(doc, None, "sun", "carrier") == 1 + Fraction(78, 30)
 
 
 @pytest.mark.parametrize("gear", RAVIGNEAUX_GEARS)

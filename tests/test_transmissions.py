@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 from fractions import Fraction
 from itertools import combinations, pairwise
 from typing import Any
@@ -10,46 +9,19 @@ from typing import Any
 import pytest
 
 import gearspace
-from tests.cases import EIGHT_SPEED_GEARS, RAVIGNEAUX_GEARS, SHIFT_ELEMENTS, ten_speed_all_slipping
-from tests.helpers import EXAMPLES, load_json
-
-
-def in_gear(doc: dict[str, Any], engaged: set[str]) -> dict[str, Any]:
-    doc = copy.deepcopy(doc)
-    for c in doc["components"]:
-        if c["type"] == "clutch":
-            c["engaged"] = c["id"] in engaged
-    return doc
-
-
-def exact_speed_ratio(model: gearspace.Model, inp: str, out: str) -> Fraction:
-    """w_in / w_out, exactly, from the one kinematic coordinate of a transmission in gear."""
-    jx = model.J_x.exact
-    states = [s.id for s in model.states]
-    assert model.dof == 1, model.coordinates
-    return Fraction(str(jx[states.index(inp), 0] / jx[states.index(out), 0]))
-
-
-def speed_ratio(model: gearspace.Model, inp: str, out: str) -> float:
-    """w_in / w_out from the one kinematic coordinate of a transmission in gear."""
-    return float(exact_speed_ratio(model, inp, out))
+from tests.cases import EIGHT_SPEED_GEARS, SHIFT_ELEMENTS, ten_speed_all_slipping
+from tests.helpers import EXAMPLES, in_gear, load_json, speed_ratio
 
 
 @pytest.mark.parametrize("gear", EIGHT_SPEED_GEARS)
-def test_eight_speed_ratios_through_the_engine(gear: str) -> None:
-    letters, expected = EIGHT_SPEED_GEARS[gear]
+def test_eight_speed_gears_have_two_slipping_shift_elements(gear: str) -> None:
+    # The ratios of the 8-speed and Ravigneaux gears: tests/test_schema.py (engine against hand-derived kinematics).
+    letters, _ = EIGHT_SPEED_GEARS[gear]
     doc = in_gear(load_json(EXAMPLES / "eight_speed_automatic.json"), {SHIFT_ELEMENTS[x] for x in letters})
     model = gearspace.build_model(doc, symbolic=False)
-    assert speed_ratio(model, "input", "output") == pytest.approx(expected, abs=5e-5)
+    assert model.dof == 1
     # Two slipping shift elements are the inputs beside the engine and load torques.
     assert [u.kind for u in model.inputs].count("clutch") == 2
-
-
-@pytest.mark.parametrize("gear", RAVIGNEAUX_GEARS)
-def test_ravigneaux_ratios_through_the_engine(gear: str) -> None:
-    engaged, expected = RAVIGNEAUX_GEARS[gear]
-    model = gearspace.build_model(in_gear(load_json(EXAMPLES / "ravigneaux.json"), engaged), symbolic=False)
-    assert speed_ratio(model, "turbine", "ring") == pytest.approx(expected)
 
 
 def test_eight_speed_all_slipping_has_four_degrees_of_freedom() -> None:
@@ -97,7 +69,7 @@ def ten_speed(letters: str) -> dict[str, Any]:
 def test_ten_speed_ratios_through_the_engine(gear: str) -> None:
     letters, published, exact = TEN_SPEED_GEARS[gear]
     model = gearspace.build_model(ten_speed(letters), symbolic=False)
-    assert exact_speed_ratio(model, "input", "output") == exact
+    assert speed_ratio(model, "input", "output") == exact
     assert float(exact) == pytest.approx(published, abs=5e-4)  # the published ratios have three decimals
     assert (exact < 0) == (gear == "R")
     # Two slipping shift elements are the inputs beside the engine and load torques.
@@ -122,7 +94,7 @@ def test_ten_speed_unused_combinations() -> None:
     assert unused == {"ABCE", "ABEF", "ABCF", "BCDE"}
     for letters in ("ABCE", "ABEF"):
         model = gearspace.build_model(ten_speed(letters), symbolic=False)
-        assert exact_speed_ratio(model, "input", "output") == Fraction(108, 23)
+        assert speed_ratio(model, "input", "output") == Fraction(108, 23)
     for letters in ("ABCF", "BCDE"):
         model = gearspace.build_model(ten_speed(letters), symbolic=False)
         assert model.dof == 1
@@ -143,7 +115,7 @@ def test_ten_speed_document_is_in_first_gear() -> None:
         "clutch_F": False,
     }
     model = gearspace.build_model(doc, symbolic=False)
-    assert exact_speed_ratio(model, "input", "output") == Fraction(108, 23)
+    assert speed_ratio(model, "input", "output") == Fraction(108, 23)
     assert model.coordinates == ("input",)
     assert doc["state_priority"] == ["input", "output"]
     comps = {c["id"]: c for c in doc["components"]}

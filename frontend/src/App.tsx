@@ -4,7 +4,7 @@ import { Canvas } from './components/Canvas';
 import { Inspector } from './components/Inspector';
 import { MessageBar } from './components/MessageBar';
 import { Palette } from './components/Palette';
-import { AppShell, SidePanel } from './components/Panels';
+import { AppShell, PaletteSplitter, SidePanel } from './components/Panels';
 import { PriorityPanel } from './components/PriorityPanel';
 import { ProblemsPanel } from './components/ProblemsPanel';
 import { ReplaceDialog } from './components/ReplaceDialog';
@@ -50,6 +50,7 @@ export function App() {
         <MessageBar />
         <Palette />
         <main className="gs-main">
+          <PaletteSplitter />
           <Canvas />
         </main>
         <SidePanel>

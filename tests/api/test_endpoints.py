@@ -157,7 +157,7 @@ def test_openapi_documents_every_endpoint(client: TestClient) -> None:
         "/api/health": ["get"],
     }
     model_op = spec["paths"]["/api/v1/model"]["post"]
-    assert {p["name"] for p in model_op["parameters"]} == {"symbolic", "numeric", "symbolic_form"}
+    assert {p["name"] for p in model_op["parameters"]} == {"symbolic", "numeric", "symbolic_form", "format"}
     assert {"200", "400", "413", "422"} <= set(model_op["responses"])
     assert "Topology" in spec["components"]["schemas"]
 
@@ -331,7 +331,8 @@ def test_model_of_the_paper_equals_the_engine(client: TestClient, paper_engine: 
     assert set(answer["matrices"]) == set(MATRICES)
     for name in MATRICES:
         matrix, expected = answer["matrices"][name], in_process[name]
-        assert set(matrix) == {"rows", "cols", "symbolic", "latex", "numeric"}
+        assert set(matrix) == {"rows", "cols", "format", "symbolic", "latex", "numeric"}
+        assert matrix["format"] == "dense"  # auto: every matrix of the paper's example is small
         assert (matrix["rows"], matrix["cols"]) == (list(expected.rows), list(expected.cols))
         rows, cols = expected.shape
         # numbers: float64 of the in-process model, exactly (JSON keeps every double)

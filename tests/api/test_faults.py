@@ -71,7 +71,8 @@ ROUNDS = 8  # x 4 concurrent answers of ~3 MB: the old add_reader + recv pool fa
 def test_large_replies_under_concurrency_all_arrive_whole(two_workers: Server) -> None:
     sizes = []
     for _ in range(ROUNDS):
-        for response in post_all(two_workers.base_url, [big_chain() for _ in range(4)]):
+        # dense (format=auto would answer these matrices sparse, and small)
+        for response in post_all(two_workers.base_url, [big_chain() for _ in range(4)], {"format": "dense"}):
             assert response.status_code == 200, (response.status_code, response.text[:300], two_workers.log_tail())
             body = response.json()
             assert body["dof"] == len(body["coordinates"]) == 151  # 150 speeds, 75 torsions, 74 gear constraints
@@ -230,7 +231,8 @@ def test_fresh_and_replaced_workers_are_warm(one_worker: Server) -> None:
 
 # -- 3. the memory limit; 6. the response limit ----------------------------------------------------------------------
 
-MEMORY_MB = 250  # a warmed-up worker is ~110 MB resident; the 600-shaft symbolic chain needs over 500 MB
+MEMORY_MB = 250  # a warmed-up worker is ~110 MB resident; the 600-shaft symbolic chain needs over 500 MB dense
+# (format=dense: sparse, the default for its matrices, it peaks at ~260 MB)
 RESPONSE_BYTES = 2_000_000
 
 
@@ -255,7 +257,7 @@ def test_a_job_past_the_memory_limit_is_422_and_its_worker_replaced(limits: Serv
 
     start = time.perf_counter()
     with httpx.Client(base_url=limits.base_url, timeout=60.0) as c:
-        response = c.post("/api/v1/model", json=slow_chain(600))
+        response = c.post("/api/v1/model", params={"format": "dense"}, json=slow_chain(600))
     elapsed = time.perf_counter() - start
     body = assert_error(response, 422, "computation_too_large")
     assert f"{MEMORY_MB} MB" in body["message"] and "GEARSPACE_WORKER_MEMORY_MB" in body["message"], body
@@ -286,17 +288,20 @@ def test_an_allocation_abort_in_the_worker_is_the_memory_limit(limits: Server) -
 def test_an_answer_past_the_response_limit_is_422_with_its_size(limits: Server, two_workers: Server) -> None:
     doc = big_chain()
     with httpx.Client(base_url=two_workers.base_url, timeout=60.0) as c:  # the default limit, 20 MB
-        full = c.post("/api/v1/model", json=doc)
+        full = c.post("/api/v1/model", params={"format": "dense"}, json=doc)
     assert full.status_code == 200
     with httpx.Client(base_url=limits.base_url, timeout=60.0) as c:
-        body = assert_error(c.post("/api/v1/model", json=doc), 422, "response_too_large")
+        body = assert_error(c.post("/api/v1/model", params={"format": "dense"}, json=doc), 422, "response_too_large")
         assert f"would be {len(full.content)} bytes" in body["message"], (len(full.content), body["message"])
         assert (
             f"limit of {RESPONSE_BYTES} bytes" in body["message"] and "GEARSPACE_MAX_RESPONSE_BYTES" in body["message"]
         )
         assert "?symbolic=false" in body["message"] and "symbolic_form=compact" in body["message"], body["message"]
-        numeric = c.post("/api/v1/model", params={"symbolic": "false"}, json=doc)  # what the message suggests
+        assert "?format=sparse" in body["message"], body["message"]
+        numeric = c.post("/api/v1/model", params={"symbolic": "false", "format": "dense"}, json=doc)  # as suggested
         assert numeric.status_code == 200, numeric.text[:300]
+        sparse = c.post("/api/v1/model", params={"format": "sparse"}, json=doc)  # the other suggestion
+        assert sparse.status_code == 200 and len(sparse.content) <= RESPONSE_BYTES, sparse.text[:300]
         assert len(numeric.content) <= RESPONSE_BYTES
         assert numeric.json()["matrices"]["A"]["numeric"] == full.json()["matrices"]["A"]["numeric"]
 

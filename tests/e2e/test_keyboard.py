@@ -354,7 +354,9 @@ def test_port_handle_focus_ring_and_enter_arrow_enter(page: Page) -> None:
 AREA_JS = """() => {
     const el = document.activeElement;
     if (!el || el === document.body) return 'none';
-    const areas = [['.gs-toolbar', 'toolbar'], ['.gs-palette', 'palette'], ['.gs-canvas', 'canvas'],
+    // the palette's splitter sits on the canvas' edge but belongs to the palette (it resizes it)
+    const areas = [['.gs-toolbar', 'toolbar'], ['.gs-palette', 'palette'], ['.gs-splitter--palette', 'palette'],
+        ['.gs-canvas', 'canvas'],
         ['.gs-inspector', 'inspector'], ['section[aria-label="Results"]', 'results'], ['.gs-side', 'side'],
         ['.gs-message', 'message']];
     for (const [sel, name] of areas) if (el.closest(sel)) return name;
@@ -381,6 +383,8 @@ def test_tab_order_toolbar_palette_canvas_inspector_results(page: Page) -> None:
 def test_empty_canvas_hint_before_controls(page: Page) -> None:
     last = page.get_by_role("button", name="Add torsion sensor", exact=True)
     last.focus()
+    page.keyboard.press("Tab")
+    expect(page.get_by_role("separator", name="Resize the component palette")).to_be_focused()
     page.keyboard.press("Tab")
     expect(page.get_by_role("button", name="Load the paper example (Fig. 3)")).to_be_focused()
     page.keyboard.press("Tab")

@@ -58,7 +58,8 @@ def cx(found: dict[str, dict[str, Any]], node: str) -> float:
 def open_doc(page: Page, doc: dict[str, Any], name: str) -> None:
     payload: FilePayload = {"name": name, "mimeType": "application/json", "buffer": json.dumps(doc).encode()}
     page.get_by_test_id("open-file").set_input_files(files=[payload])
-    expect(page.get_by_test_id("message")).to_contain_text(f"Opened {name}.")
+    # laid out first (ELK; a long chain twice, the second time wrapped): seconds on a busy machine
+    expect(page.get_by_test_id("message")).to_contain_text(f"Opened {name}.", timeout=30_000)
     expect(ed.nodes(page)).to_have_count(len(doc["components"]))
     ed.assert_all_in_view(page)
 

@@ -330,6 +330,51 @@ def test_results_and_details_resize_with_mouse_and_keys(browser: Browser, server
         assert found["canvas"]["w"] >= 480, found
 
 
+def test_the_palette_resizes_with_mouse_and_keys(browser: Browser, server: Server) -> None:
+    with editor_at(browser, server, 1280, 720) as page:
+        ed.load_preset(page, "paper_fig3")
+        sep = page.get_by_role("separator", name="Resize the component palette")
+        expect(sep).to_have_attribute("aria-orientation", "vertical")
+        palette = page.get_by_role("navigation", name="Component palette")
+        width = value_now(sep)
+        assert width == 184, width
+        assert abs(width_of(palette) - width) <= 1
+        # dragged right, it widens; the items take three columns
+        box = sep.bounding_box()
+        assert box is not None
+        x, y = box["x"] + box["width"] / 2, box["y"] + 200
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 80, y, steps=4)
+        page.mouse.up()
+        expect(sep).to_have_attribute("aria-valuenow", str(width + 80))
+        assert abs(width_of(palette) - (width + 80)) <= 1
+        tops = (
+            palette.locator(".gs-palette__group")
+            .first.locator(".gs-palette__item")
+            .evaluate_all("els => els.map((e) => Math.round(e.getBoundingClientRect().top))")
+        )
+        assert len(tops) == 2 and tops[0] == tops[1], tops  # the two shafts side by side
+        connectors = palette.get_by_role("group", name="Connectors").locator(".gs-palette__item")
+        rows = connectors.evaluate_all("els => new Set(els.map((e) => Math.round(e.getBoundingClientRect().top))).size")
+        assert rows == 2, rows  # four connectors in two rows of three (one row of two at 184 px)
+        # the keys: ArrowLeft narrows, ArrowRight widens, Home to the narrowest
+        sep.focus()
+        page.keyboard.press("ArrowLeft")
+        expect(sep).to_have_attribute("aria-valuenow", str(width + 56))
+        page.keyboard.press("Home")
+        expect(sep).to_have_attribute("aria-valuenow", "150")
+        page.keyboard.press("ArrowRight")
+        expect(sep).to_have_attribute("aria-valuenow", "174")
+        stored = json.loads(page.evaluate(f"localStorage.getItem({json.dumps(VIEW_KEY)})"))
+        assert stored["paletteWidth"] == 174, stored
+        # dragging from the palette still works at the new width
+        ed.drop(page, "rigid_shaft", 120, 60)
+        found = measure(page)
+        assert found["canvas"]["w"] >= 480, found
+        shot(page, "small-1280x720-palette-resized")
+
+
 def test_full_height_results_and_back(browser: Browser, server: Server) -> None:
     with editor_at(browser, server, 1280, 720) as page:
         ed.load_preset(page, "paper_fig3")

@@ -1,7 +1,8 @@
 """A bounded cache of computed answers, keyed by the canonical document.
 
-The key leaves out what does not change the model (layout, labels, name, description); labels
-are put back into a cached answer from the request's own document.
+The key leaves out what does not change the model (layout, labels, name, description: the fields
+the schema marks ``x-gearspace-model-neutral``, ``Topology.model_document``); labels are put back
+into a cached answer from the request's own document.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from gearspace.core import Topology
 
 
 def cache_key(kind: str, topology: Topology, **options: bool | str) -> str:
-    canonical = topology.to_document(layout=False, labels=False)
+    canonical = topology.model_document()
     text = json.dumps([kind, canonical, options], sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 

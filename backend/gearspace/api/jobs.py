@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import gc
 import json
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from gearspace.core import TopologyError, build_model, validate
@@ -19,7 +22,8 @@ def run(kind: str, payload: dict[str, Any]) -> Any:
             model = build_model(payload["document"], symbolic=payload["symbolic"], numeric=payload["numeric"])
         except TopologyError as exc:
             return {"diagnostics": [d.to_dict() for d in exc.diagnostics]}
-        return {"model": _finite(model.to_dict(symbolic_form=payload.get("symbolic_form", "compact")))}
+        form = payload.get("symbolic_form", "compact")
+        return {"model": _finite(model.to_dict(symbolic_form=form, format=payload.get("format", "auto")))}
     raise ValueError(f"unknown job {kind!r}")
 
 
@@ -34,10 +38,24 @@ def answer(kind: str, payload: dict[str, Any]) -> Any:
     ``{"head": {...}, "tail": b'{"constraints":...}'}``; or ``{"too_large": n}`` when the answer would be
     larger than ``payload["max_response_bytes"]`` (then the large text never crosses the pipe).
     """
-    result = run(kind, payload)
-    if kind == "model" and "model" in result:
-        return encode_model(result["model"], payload.get("max_response_bytes"))
-    return result
+    with _cyclic_gc_paused():
+        result = run(kind, payload)
+        if kind == "model" and "model" in result:
+            return encode_model(result["model"], payload.get("max_response_bytes"))
+        return result
+
+
+@contextmanager
+def _cyclic_gc_paused() -> Iterator[None]:
+    """An answer is up to millions of new lists and floats, all freed together by reference counting; the cyclic
+    collector would traverse the growing heap again and again meanwhile (as in build_model, core/model.py)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def encode_model(model: dict[str, Any], limit: int | None = None) -> dict[str, Any]:

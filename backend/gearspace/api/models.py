@@ -48,13 +48,39 @@ class OutputOut(BaseModel):
     label: str | None
 
 
+class SparseNumericOut(BaseModel):
+    """A sparse matrix of numbers: its nonzero entries only, row by row (each row's by column)."""
+
+    shape: tuple[int, int] = Field(description="[rows, cols]")
+    entries: list[tuple[int, int, float | None]] = Field(
+        description="[i, j, value]: 0-based row and column, the value (null where it overflows float64); the entries "
+        "not listed are 0"
+    )
+
+
+class SparseSymbolicOut(BaseModel):
+    """A sparse matrix of sympy text: its nonzero entries only, row by row (each row's by column)."""
+
+    shape: tuple[int, int] = Field(description="[rows, cols]")
+    entries: list[tuple[int, int, str]] = Field(
+        description='[i, j, text]: 0-based row and column, the entry as sympy text; the entries not listed are "0"'
+    )
+
+
 class MatrixOut(BaseModel):
     rows: list[str]
     cols: list[str]
-    symbolic: list[list[str]] | None = Field(description="entries as sympy text (str()); null if not requested")
-    latex: str | None
-    numeric: list[list[float | None]] | None = Field(
-        description="entries at the parameter values; null if not requested or values are missing"
+    format: Literal["dense", "sparse"] = Field(
+        description="how `symbolic` and `numeric` are written: dense, a list of rows; sparse, {shape, entries} with "
+        "the nonzero entries (?format=, default auto: sparse above 10,000 entries)"
+    )
+    symbolic: list[list[str]] | SparseSymbolicOut | None = Field(
+        description="entries as sympy text (str()), dense or sparse as `format` says; null if not requested"
+    )
+    latex: str | None = Field(description="the whole matrix in LaTeX, in either format; null if not requested")
+    numeric: list[list[float | None]] | SparseNumericOut | None = Field(
+        description="entries at the parameter values, dense or sparse as `format` says; null if not requested or "
+        "values are missing"
     )
 
 

@@ -35,6 +35,7 @@ from starlette.types import Message
 
 from gearspace import __version__
 from gearspace.core import Code, Diagnostic, Severity, Topology
+from gearspace.core.matrix import MatrixFormat
 from gearspace.core.parse import parse_topology
 from gearspace.core.printing import SymbolicForm
 
@@ -320,7 +321,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     async def run_job(key: str, kind: str, topology: Topology, payload: dict[str, Any]) -> Any:
         try:
-            document = topology.to_document(layout=False, labels=False)
+            document = topology.model_document()
             result = await pool.run(
                 kind, {"document": document, "max_response_bytes": settings.max_response_bytes, **payload}
             )
@@ -428,7 +429,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "stiffnesses with factored teeth-count coefficients, and the rows of A and B of each rigid cluster with a "
         "multi-term mass-matrix determinant written over its name `Delta_k`, defined once in `definitions`; "
         "`expanded`: every entry one rational function of the parameters, `definitions` empty. Substituting the "
-        "values into either form gives the numeric matrices exactly.",
+        "values into either form gives the numeric matrices exactly. Each matrix's `symbolic` and `numeric` are dense "
+        '(a list of rows) or sparse (`{"shape": [rows, cols], "entries": [[i, j, value], ...]}`: the nonzero '
+        "entries, row by row, 0-based), as its `format` says (`?format=`: `dense`, `sparse`, or `auto`, the default: "
+        "sparse for matrices of more than 10,000 entries).",
     )
     async def model_endpoint(
         request: Request,
@@ -441,6 +445,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "every entry one rational function of the parameters (large for multi-DOF transmissions)",
             ),
         ] = "compact",
+        format: Annotated[
+            MatrixFormat,
+            Query(
+                description="how each matrix's `symbolic` and `numeric` are written: dense (a list of rows), sparse "
+                '(`{"shape": [rows, cols], "entries": [[i, j, value], ...]}`, the nonzeros only) or auto: sparse for '
+                "a matrix of more than 10,000 entries (rows x cols), dense otherwise; each matrix's `format` says which",
+            ),
+        ] = "auto",
     ) -> Response:
         doc = await read_document(request)
         limit = too_many_components(doc)
@@ -454,14 +466,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             request,
             "model",
             topology,
-            {"symbolic": symbolic, "numeric": numeric, "symbolic_form": form},
+            {"symbolic": symbolic, "numeric": numeric, "symbolic_form": form, "format": format},
             symbolic=symbolic,
             numeric=numeric,
             symbolic_form=form,
+            format=format,
         )
         if "diagnostics" in result:
             raise invalid_topology(result["diagnostics"])
-        return model_response(result, topology, settings.max_response_bytes, symbolic, form)
+        return model_response(result, topology, settings.max_response_bytes, symbolic, form, format)
 
     @app.get(
         "/api/v1/presets",
@@ -592,7 +605,9 @@ def invalid_topology(diagnostics: list[dict[str, Any]]) -> ApiError:
     return ApiError(ErrorCode.INVALID_TOPOLOGY, first + more, errors=errors, warnings=warnings)
 
 
-def model_response(result: dict[str, Any], topology: Topology, limit: int, symbolic: bool, form: str) -> Response:
+def model_response(
+    result: dict[str, Any], topology: Topology, limit: int, symbolic: bool, form: str, format: str = "auto"
+) -> Response:
     """The model's JSON as the worker encoded it, with this request's labels (a cache hit may come from a document
     with other labels); refused past the response limit, saying what to ask for instead."""
     size = result.get("too_large")
@@ -602,18 +617,21 @@ def model_response(result: dict[str, Any], topology: Topology, limit: int, symbo
         if len(body) <= limit:
             return Response(body, media_type="application/json")
         size = len(body)
-    if not symbolic:
-        instead = "Raise the limit, or compute a smaller drivetrain."
-    elif form == "expanded":
-        instead = (
-            "Ask for the compact symbolic form (symbolic_form=compact, the default) instead of symbolic_form=expanded, "
-            "or for numeric results only (?symbolic=false), or raise the limit."
+    options = []
+    if symbolic and form == "expanded":
+        options.append(
+            "the compact symbolic form (symbolic_form=compact, the default) instead of symbolic_form=expanded"
         )
+    if symbolic:
+        options.append("numeric results only (?symbolic=false)")
+    if format != "sparse":
+        options.append("sparse matrices (?format=sparse: the nonzero entries only)")
+    if options:
+        instead = "Ask for " + ", or for ".join(options) + ", or raise the limit."
     else:
-        instead = (
-            "Ask for numeric results only (?symbolic=false), or raise the limit; the symbolic form is already the "
-            "compact one (symbolic_form=compact)."
-        )
+        instead = "Raise the limit, or compute a smaller drivetrain."
+    if symbolic and form != "expanded":
+        instead += " The symbolic form is already the compact one (symbolic_form=compact)."
     raise ApiError(
         ErrorCode.RESPONSE_TOO_LARGE,
         f"The answer would be {size} bytes of JSON, larger than the limit of {limit} bytes "

@@ -36,9 +36,7 @@ class Local:
 
 
 class SymbolicArithmetic:
-    exact_numeric = False
-
-    def __init__(self, values: dict[str, sympy.Rational | None] | None = None) -> None:
+    def __init__(self) -> None:
         self.zero: Element = sympy.Integer(0)
         self.one: Element = sympy.Integer(1)
 
@@ -72,13 +70,8 @@ class SymbolicArithmetic:
             return RationalField(sympy_elements=True)
         return RationalFunctionField(symbols)
 
-    def to_expr(self, a: Element) -> sympy.Expr:
-        return a
-
 
 class NumericArithmetic:
-    exact_numeric = True
-
     def __init__(self, values: dict[str, sympy.Rational | None]) -> None:
         self.values = values
         self.zero: Element = QQ.zero
@@ -106,9 +99,6 @@ class NumericArithmetic:
 
     def projection_field(self, elements: Iterable[Element]) -> Field:
         return self._field
-
-    def to_expr(self, a: Element) -> sympy.Expr:
-        return QQ.to_sympy(a)
 
 
 def _identity(a: Any) -> Any:

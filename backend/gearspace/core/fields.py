@@ -1,14 +1,17 @@
 """Exact fields for Step II's products and the mass-matrix solve.
 
-Two fields with one interface (``zero``, ``one``, ``to``/``back`` conversions, ``solve``):
+Two fields with one interface (``zero``, ``one``, ``to``/``back``/``export`` conversions,
+``null_vector``):
 
 * :class:`RationalField`: the rationals ``QQ`` (python-flint ``fmpq``), for numeric models and
-  symbol-free blocks; ``solve`` is Gauss-Jordan elimination.
+  symbol-free blocks; ``solve`` and ``null_vector`` are ``DomainMatrix.lu_solve`` and
+  ``DomainMatrix.nullspace`` over ``QQ`` (FLINT's ``fmpq_mat``).
 * :class:`RationalFunctionField`: ``QQ(x_1, ..., x_n)`` as fractions of python-flint
   ``fmpz_mpoly`` polynomials in lowest terms. FLINT's multivariate gcd and exact division are
   what make symbolic models with multi-degree-of-freedom clusters (planetary transmissions)
-  feasible: ``solve`` clears denominators and runs fraction-free (Bareiss) Gauss-Jordan
-  elimination, so the only gcds are one per entry of the result.
+  feasible: ``solve_cluster`` sums minors (Cauchy-Binet), or for large clusters clears
+  denominators and takes the adjugate and determinant by fraction-free (Bareiss) Gauss-Jordan
+  elimination (``_adj_det``), so the only gcds are one per entry of the result.
 
 Elements support ``+ - * /``, unary ``-`` and truth value (nonzero).
 """
@@ -24,6 +27,8 @@ from typing import Any, Protocol
 import flint
 import sympy
 from sympy.polys.domains import QQ
+from sympy.polys.matrices import DomainMatrix
+from sympy.polys.matrices.exceptions import DMNonInvertibleMatrixError
 
 Row = list[Any]
 # Factoring makes entries readable ((z_R + z_S)**2 rather than its expansion); beyond this many
@@ -44,7 +49,10 @@ class Field(Protocol):
 
     def export(self, value: Any, denominator: Any = None) -> Any: ...
 
-    def solve(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> list[Row] | None: ...
+    def null_vector(self, matrix: Sequence[Row]) -> Row:
+        """The first vector of the null space of a singular square matrix (the one of its first
+        free column in reduced row echelon form), up to a scalar."""
+        ...
 
 
 class RationalField:
@@ -64,22 +72,29 @@ class RationalField:
     def export(self, value: Any, denominator: Any = None) -> Any:
         return self.back(value)
 
-    def solve(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> list[Row] | None:
-        """X with matrix @ X = rhs, or None when matrix is singular (Gauss-Jordan)."""
+    def null_vector(self, matrix: Sequence[Row]) -> Row:
         n = len(matrix)
-        rows = [list(matrix[i]) + list(rhs[i]) for i in range(n)]
-        for k in range(n):
-            pivot = next((r for r in range(k, n) if rows[r][k]), None)
-            if pivot is None:
-                return None
-            rows[k], rows[pivot] = rows[pivot], rows[k]
-            inverse = 1 / rows[k][k]
-            rows[k] = [v * inverse for v in rows[k]]
-            for i in range(n):
-                factor = rows[i][k]
-                if i != k and factor:
-                    rows[i] = [a - factor * b for a, b in zip(rows[i], rows[k])]
-        return [row[n:] for row in rows]
+        return DomainMatrix([list(r) for r in matrix], (n, n), QQ).nullspace().to_list()[0]  # type: ignore[no-any-return]
+
+    def solve(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> list[Row] | None:
+        """X with matrix @ X = rhs, or None when matrix is singular.
+
+        ``DomainMatrix.lu_solve`` over ``QQ``: FLINT's ``fmpq_mat_solve`` (fraction-free for
+        small matrices, Dixon p-adic lifting for large ones). A 1x1 system is one division.
+        """
+        n = len(matrix)
+        if n == 1:
+            pivot = matrix[0][0]
+            return [[v / pivot for v in rhs[0]]] if pivot else None
+        m = len(rhs[0]) if rhs else 0
+        M = DomainMatrix([list(r) for r in matrix], (n, n), QQ)
+        if not m:  # FLINT solves a system without right-hand sides even when M is singular
+            return None if not M.det() else [[] for _ in range(n)]
+        try:
+            solution = M.lu_solve(DomainMatrix([list(r) for r in rhs], (n, m), QQ))
+        except DMNonInvertibleMatrixError:
+            return None
+        return solution.to_list()  # type: ignore[no-any-return]
 
 
 class Fraction:
@@ -299,6 +314,33 @@ class RationalFunctionField:
         ring = self.sympy_field.field.ring
         return ring.from_dict({m: QQ(int(c)) for m, c in poly.to_dict().items()}).as_expr()
 
+    def null_vector(self, matrix: Sequence[Row]) -> Row:
+        """Gauss-Jordan elimination on FLINT fractions. Not ``DomainMatrix.nullspace``: sympy's
+        ``QQ(symbols)`` runs on pure-Python polynomials, and was 15-30x slower even on the 4x4
+        mass matrix of the 8-speed with all shift elements slipping (2-4 ms instead of 0.12)."""
+        n = len(matrix)
+        rows = [list(r) for r in matrix]
+        pivots: list[int] = []
+        for col in range(n):  # to reduced row echelon form
+            r = len(pivots)
+            pivot = next((i for i in range(r, n) if rows[i][col]), None)
+            if pivot is None:
+                continue
+            rows[r], rows[pivot] = rows[pivot], rows[r]
+            inverse = self.one / rows[r][col]
+            rows[r] = [v * inverse for v in rows[r]]
+            for i in range(n):
+                if i != r and rows[i][col]:
+                    factor = rows[i][col]
+                    rows[i] = [a - factor * b for a, b in zip(rows[i], rows[r])]
+            pivots.append(col)
+        free = next(c for c in range(n) if c not in pivots)
+        vector = [self.zero] * n
+        vector[free] = self.one
+        for i, p in enumerate(pivots):
+            vector[p] = -rows[i][free]
+        return vector
+
     def solve_gram(self, G: Sequence[Row], weights: Sequence[Fraction], rhs: Sequence[Row]) -> Solution | None:
         """X with M X = rhs for M = G^T diag(weights) G (a cluster's M_q = J_x^T M_bar J_x), or
         None when M is singular.
@@ -429,7 +471,7 @@ class RationalFunctionField:
         solution = self.solve_gram(G, weights, rhs)
         if solution is not None:
             return None if solution.singular else solution
-        solved = self._solve_bareiss(matrix, rhs)
+        solved = self._solve_adj_det(matrix, rhs)
         if solved is None:
             return None
         rows, det = solved
@@ -437,19 +479,13 @@ class RationalFunctionField:
         denominators = [[cache.setdefault(str(e.den), factored(e.den)) for e in row] for row in rows]
         return Solution(rows, denominators, Determinant(det, factored(det.num)))
 
-    def solve(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> list[Row] | None:
-        """X with matrix @ X = rhs, or None when matrix is singular."""
-        solved = self._solve_bareiss(matrix, rhs)
-        return None if solved is None else solved[0]
-
-    def _solve_bareiss(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> tuple[list[Row], Fraction] | None:
+    def _solve_adj_det(self, matrix: Sequence[Row], rhs: Sequence[Row]) -> tuple[list[Row], Fraction] | None:
         """X with matrix @ X = rhs and det(matrix), or None when matrix is singular.
 
         Rows of the matrix are scaled to polynomials (the same scaling on the rhs keeps X) and
         columns of the rhs likewise (undone at the end). Then X = adj(M) R / det(M) in
-        polynomials: the adjugate by fraction-free (Bareiss) Gauss-Jordan elimination, whose
-        divisions are all exact and whose entries stay minors of M, so nothing swells and the
-        only gcds are one per entry of X.
+        polynomials, with the adjugate and determinant from :meth:`_adj_det`; the only gcds are
+        one per entry of X.
         """
         n = len(matrix)
         m = len(rhs[0]) if rhs else 0
@@ -459,14 +495,14 @@ class RationalFunctionField:
         col_scale = [self._lcm(scaled_rhs[i][j].den for i in range(n)) for j in range(m)]
         M = [[e.num * (row_scale[i] / e.den) for e in matrix[i]] for i in range(n)]
         R = [[scaled_rhs[i][j].num * (col_scale[j] / scaled_rhs[i][j].den) for j in range(m)] for i in range(n)]
-        inverse = self._adjugate(M)
+        inverse = self._adj_det(M)
         if inverse is None:
             return None
-        adjugate, determinant, sign = inverse
+        adjugate, determinant = inverse
         scale = constant(1)
         for r in row_scale:
             scale = scale * r
-        det = Fraction.reduced(determinant if sign > 0 else -determinant, scale)
+        det = Fraction.reduced(determinant, scale)
         out: list[Row] = []
         for i in range(n):
             row = []
@@ -479,9 +515,18 @@ class RationalFunctionField:
             out.append(row)
         return out, det
 
-    def _adjugate(self, M: list[list[Any]]) -> tuple[list[list[Any]], Any, int] | None:
-        """(d * M^-1, d, s) for a polynomial matrix M, d = s * det(M) (s = +-1 from the row
-        swaps); None if M is singular."""
+    def _adj_det(self, M: list[list[Any]]) -> tuple[list[list[Any]], Any] | None:
+        """(adj(M), det(M)) of a square matrix of FLINT polynomials, as sympy's
+        ``DomainMatrix.adj_det``; None if M is singular.
+
+        Fraction-free (Bareiss) Gauss-Jordan elimination on [M | I]: every division is exact
+        and every intermediate entry a minor of M, so nothing swells. It stays hand-written
+        because sympy has no FLINT-backed multivariate domain: ``DomainMatrix.adj_det`` (or
+        ``inv_den``, ``solve_den``) over ``ZZ[symbols]``/``QQ(symbols)`` runs on sympy's
+        pure-Python polynomials (sympy 1.14: no ``fmpz_mpoly`` domain), far slower on the
+        clusters that come here (more than ``CAUCHY_BINET_SUBSETS_LIMIT`` subsets: several
+        degrees of freedom over many shafts, dozens of symbols).
+        """
         n = len(M)
         constant = self.ctx.constant
         rows = [list(M[i]) + [constant(1) if i == j else constant(0) for j in range(n)] for i in range(n)]
@@ -502,8 +547,10 @@ class RationalFunctionField:
                 factor = ri[k]
                 rows[i] = [(pk[k] * ri[j] - factor * pk[j]) / previous if j != k else constant(0) for j in range(2 * n)]
             previous = pk[k]
-        # Every diagonal entry is now d; the right half is d * M^-1.
-        return [row[n:] for row in rows], rows[0][0], sign
+        # Every diagonal entry is now d = sign * det(M); the right half is d * M^-1.
+        if sign > 0:
+            return [row[n:] for row in rows], rows[0][0]
+        return [[-e for e in row[n:]] for row in rows], -rows[0][0]
 
     def _lcm(self, polys: Iterable[Any]) -> Any:
         common = self.ctx.constant(1)

@@ -13,9 +13,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from functools import cached_property
-from typing import Any
+from operator import itemgetter
+from typing import Any, Literal
 
 import numpy as np
+import scipy.sparse
 import sympy
 from sympy.polys.domains import QQ
 
@@ -29,6 +31,12 @@ def to_sympy(entry: Any) -> sympy.Expr:
 
 # Beyond this many rows or columns a notebook shows the repr, not the LaTeX (MathJax would stall).
 LATEX_DISPLAY_LIMIT = 40
+
+# How to_dict writes the entries: dense (a list of rows), sparse ({"shape", "entries": [[i, j, value], ...]}, the
+# nonzeros only, row by row) or auto: sparse for a matrix of more than SPARSE_ABOVE entries (larger than 100 x 100).
+MatrixFormat = Literal["dense", "sparse", "auto"]
+MATRIX_FORMATS: tuple[MatrixFormat, ...] = ("dense", "sparse", "auto")
+SPARSE_ABOVE = 10_000
 
 
 class LabeledMatrix:
@@ -86,6 +94,7 @@ class LabeledMatrix:
         self.collect = collect  # parameters a compact entry is collected by (all but the teeth counts)
         self.row_definitions = row_definitions or {}  # row -> the named denominator of its entries
         self._texts: dict[SymbolicForm, list[list[Text]]] = {}
+        self._sparse_texts: dict[SymbolicForm, list[tuple[int, int, Text]]] = {}
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -156,6 +165,131 @@ class LabeledMatrix:
             out[i, j] = float(v)
         out.flags.writeable = False
         return out
+
+    @cached_property
+    def _nonzero_exact(self) -> list[tuple[tuple[int, int], Any]] | None:
+        """The nonzero exact entries, row by row (sorted by position), from the sparse storage."""
+        if self.exact_entries is None:
+            return None
+        return sorted(((k, v) for k, v in self.exact_entries.items() if v != 0), key=itemgetter(0))
+
+    @cached_property
+    def _coordinates(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        nonzero = self._nonzero_exact
+        if nonzero is None:
+            return None
+        count = len(nonzero)
+        rows = np.fromiter((k[0] for k, _ in nonzero), dtype=np.int64, count=count)
+        cols = np.fromiter((k[1] for k, _ in nonzero), dtype=np.int64, count=count)
+        data = np.fromiter((float(v) for _, v in nonzero), dtype=np.float64, count=count)
+        return rows, cols, data
+
+    @property
+    def sparse(self) -> scipy.sparse.csr_array | None:
+        """The numeric matrix as a SciPy sparse array, built from the nonzeros alone (never a dense array).
+
+        Returns
+        -------
+        scipy.sparse.csr_array or None
+            float64, the same numbers as :attr:`numeric` (each exact entry rounded), only the nonzero exact
+            entries stored; a new array on every access (free to change). ``None`` when a symbol has no value
+            or the model was built with ``numeric=False``.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> J_x = gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.sparse
+        >>> J_x.shape, J_x.nnz, float(J_x[3, 0])
+        ((6, 4), 7, -0.3170731707317073)
+        """
+        coordinates = self._coordinates
+        if coordinates is None:
+            return None
+        rows, cols, data = coordinates
+        return scipy.sparse.csr_array((data.copy(), (rows, cols)), shape=self.shape)
+
+    def entries(
+        self, kind: Literal["exact", "numeric", "symbolic"] = "exact", form: SymbolicForm = "compact"
+    ) -> list[tuple[int, int, Any]] | None:
+        """The nonzero entries as ``(row, column, value)``, row by row, from the sparse storage.
+
+        Parameters
+        ----------
+        kind : {"exact", "numeric", "symbolic"}
+            ``exact``: sympy rationals (as :attr:`exact`); ``numeric``: floats (as :attr:`numeric`);
+            ``symbolic``: sympy text in ``form`` (as :meth:`symbolic_strings`; its positions are those of
+            the nonzero symbolic entries, which may differ from the numeric ones where a value is 0).
+        form : {"compact", "expanded"}
+            The symbolic form of ``symbolic`` entries.
+
+        Returns
+        -------
+        list of (int, int, value) or None
+            ``None`` when that part was not computed (or, for ``exact`` and ``numeric``, a value is missing).
+
+        Raises
+        ------
+        ValueError
+            When ``kind`` or ``form`` is not one of the above.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model.J_x.entries()[-1], model.J_x.entries("symbolic")[-1]
+        ((5, 3, 1), (5, 3, '1'))
+        >>> model.J_x.entries("numeric")[3]
+        (3, 0, -0.3170731707317073)
+        """
+        if kind == "symbolic":
+            texts = self.sparse_texts(form)
+            return None if texts is None else [(i, j, t.sympy) for i, j, t in texts]
+        if kind not in ("exact", "numeric"):
+            raise ValueError(f"kind must be one of exact, numeric, symbolic, not {kind!r}")
+        nonzero = self._nonzero_exact
+        if nonzero is None:
+            return None
+        if kind == "numeric":
+            return [(i, j, float(v)) for (i, j), v in nonzero]
+        return [(i, j, v if isinstance(v, sympy.Basic) else QQ.to_sympy(v)) for (i, j), v in nonzero]
+
+    def sparse_texts(self, form: SymbolicForm = "compact") -> list[tuple[int, int, Text]] | None:
+        """The nonzero symbolic entries as ``(row, column, Text)``, row by row, in the given symbolic form
+        (as :meth:`texts`, without building the dense grid of zeros); ``None`` without a symbolic model."""
+        if self.symbolic_entries is None:
+            return None
+        if form not in SYMBOLIC_FORMS:
+            raise ValueError(f"symbolic_form must be one of {', '.join(SYMBOLIC_FORMS)}, not {form!r}")
+        out = self._sparse_texts.get(form)
+        if out is None:
+            grid = self._texts.get(form)
+            style = Style(form, self.collect)
+            out = []
+            for (i, j), v in sorted(self.symbolic_entries.items(), key=itemgetter(0)):
+                if grid is not None:
+                    text = grid[i][j]
+                else:
+                    text = entry_text(v, style, self.row_definitions.get(i) if form == "compact" else None)
+                if text.sympy != "0":
+                    out.append((i, j, text))
+            self._sparse_texts[form] = out
+        return out
+
+    def format_for(self, format: MatrixFormat = "auto") -> Literal["dense", "sparse"]:
+        """The format :meth:`to_dict` writes for ``format``: ``auto`` is sparse for more than
+        :data:`SPARSE_ABOVE` (10,000) entries (rows x cols), else dense.
+
+        Raises
+        ------
+        ValueError
+            When ``format`` is not dense, sparse or auto.
+        """
+        if format not in MATRIX_FORMATS:
+            raise ValueError(f"format must be one of {', '.join(MATRIX_FORMATS)}, not {format!r}")
+        if format == "auto":
+            n, m = self.shape
+            return "sparse" if n * m > SPARSE_ABOVE else "dense"
+        return format
 
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
         """The numeric array, for ``numpy.asarray(matrix)`` and numpy functions (numpy 2 protocol).
@@ -297,27 +431,58 @@ class LabeledMatrix:
             latex = rf"\left[\begin{{matrix}}{body}\end{{matrix}}\right]"
         return rf"$\displaystyle {latex}$"
 
-    def to_dict(self, form: SymbolicForm = "compact") -> dict[str, Any]:
-        """The matrix as JSON-ready data: ``rows``, ``cols``, ``symbolic``, ``latex``, ``numeric``.
+    def to_dict(self, form: SymbolicForm = "compact", format: MatrixFormat = "dense") -> dict[str, Any]:
+        """The matrix as JSON-ready data: ``rows``, ``cols``, ``format``, ``symbolic``, ``latex``, ``numeric``.
 
         Parameters
         ----------
         form : {"compact", "expanded"}
             The symbolic form of ``symbolic`` and ``latex`` (see :meth:`texts`).
+        format : {"dense", "sparse", "auto"}
+            ``dense``: ``symbolic`` and ``numeric`` are lists of rows; ``sparse``: each is
+            ``{"shape": [rows, cols], "entries": [[i, j, value], ...]}``, the nonzero entries row by row
+            (built from the sparse storage, never a dense array); ``auto``: sparse for more than
+            :data:`SPARSE_ABOVE` entries. ``format`` in the answer says which one was written.
 
         Returns
         -------
         dict
-            ``symbolic`` and ``latex`` are ``None`` without a symbolic model, ``numeric`` (a list
-            of lists of floats) without numeric values.
+            ``symbolic`` and ``latex`` are ``None`` without a symbolic model, ``numeric`` without numeric
+            values. ``latex`` is the whole matrix in either format (LaTeX has no sparse form).
+
+        Raises
+        ------
+        ValueError
+            When ``form`` or ``format`` is not one of the above.
+
+        Examples
+        --------
+        >>> import gearspace
+        >>> data = gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.to_dict(format="sparse")
+        >>> data["format"], data["numeric"]["shape"], data["numeric"]["entries"][:2]
+        ('sparse', [6, 4], [[0, 0, 1.0], [1, 1, 1.0]])
         """
-        numeric = self.numeric
+        chosen = self.format_for(format)
+        latex = self.latex_of(form)
+        symbolic: Any
+        numeric: Any
+        if chosen == "dense":
+            values = self.numeric
+            symbolic = self.symbolic_strings(form)
+            numeric = None if values is None else values.tolist()
+        else:
+            shape = list(self.shape)
+            texts = self.entries("symbolic", form)
+            floats = self.entries("numeric")
+            symbolic = None if texts is None else {"shape": shape, "entries": [list(e) for e in texts]}
+            numeric = None if floats is None else {"shape": shape, "entries": [list(e) for e in floats]}
         return {
             "rows": list(self.rows),
             "cols": list(self.cols),
-            "symbolic": self.symbolic_strings(form),
-            "latex": self.latex_of(form),
-            "numeric": None if numeric is None else numeric.tolist(),
+            "format": chosen,
+            "symbolic": symbolic,
+            "latex": latex,
+            "numeric": numeric,
         }
 
     def entry(self, row: str, col: str) -> sympy.Expr:

@@ -16,10 +16,17 @@ import sympy
 
 from .arithmetic import NumericArithmetic, SymbolicArithmetic
 from .assembly import Input, Output, State, StepOne, assemble
-from .diagnostics import Code, Diagnostic, TopologyError, error, pointer, quote_ids, warning
+from .computed_diagnostics import (
+    missing_values,
+    singular_mass_matrix,
+    structure_diagnostics,
+    value_dependent_structure,
+    value_warnings,
+)
+from .diagnostics import Code, Diagnostic, TopologyError, error
 from .fields import Factored, RationalFunction
-from .matrix import LabeledMatrix
-from .parse import parse_topology, symbol_values, symbols_used
+from .matrix import MATRIX_FORMATS, LabeledMatrix, MatrixFormat
+from .parse import parse_topology, symbol_values
 from .printing import (
     SYMBOLIC_FORMS,
     Definition,
@@ -31,8 +38,8 @@ from .printing import (
     _polynomials,
     definition_product_text,
 )
-from .reduction import Singularity, StepTwo, kinematics, reduce
-from .topology import Clutch, Ground, PlanetaryGear, SpurGear, Topology
+from .reduction import StepTwo, reduce
+from .topology import PlanetaryGear, SpurGear, Topology
 
 MATRIX_NAMES = ("M_bar", "A_bar", "B_bar", "C_bar", "J_f", "J_x", "M_q", "A_q", "B_q", "A", "B", "C", "D")
 Source = Topology | Mapping[str, Any] | str | PathLike[str]
@@ -199,7 +206,7 @@ class Model:
             )
         return out
 
-    def to_dict(self, symbolic_form: SymbolicForm = "compact") -> dict[str, Any]:
+    def to_dict(self, symbolic_form: SymbolicForm = "compact", format: MatrixFormat = "dense") -> dict[str, Any]:
         """Everything as JSON-ready data, as the service's ``POST /api/v1/model`` answers it.
 
         Parameters
@@ -207,6 +214,10 @@ class Model:
         symbolic_form : {"compact", "expanded"}
             How symbolic entries are written: ``compact`` (A and B over the named determinants in
             ``definitions``) or ``expanded`` (every entry one rational function of the parameters).
+        format : {"dense", "sparse", "auto"}
+            How each matrix's entries are written (:meth:`LabeledMatrix.to_dict`): ``dense`` (lists of
+            rows, the default here), ``sparse`` (``{"shape", "entries": [[i, j, value], ...]}``, the
+            nonzeros) or ``auto`` (sparse for matrices of more than 10,000 entries; the service's default).
 
         Returns
         -------
@@ -218,7 +229,7 @@ class Model:
         Raises
         ------
         ValueError
-            When ``symbolic_form`` is not one of the two.
+            When ``symbolic_form`` or ``format`` is not one of the above.
 
         Examples
         --------
@@ -227,6 +238,12 @@ class Model:
         >>> data["dof"], data["definitions"], len(json.dumps(data)) > 1000
         (4, [], True)
         """
+        if format not in MATRIX_FORMATS:
+            raise ValueError(f"format must be one of {', '.join(MATRIX_FORMATS)}, not {format!r}")
+        with _cyclic_gc_paused():  # millions of new lists for a large dense answer (a sparse one: its nonzeros)
+            return self._to_dict(symbolic_form, format)
+
+    def _to_dict(self, symbolic_form: SymbolicForm, format: MatrixFormat) -> dict[str, Any]:
         definitions = self.definition_texts(symbolic_form)
         return {
             "states": [{"id": s.id, "kind": s.kind, "label": s.label} for s in self.states],
@@ -238,7 +255,7 @@ class Model:
             "warnings": [d.to_dict() for d in self.warnings],
             "symbolic_form": symbolic_form,
             "definitions": definitions,
-            "matrices": {name: m.to_dict(symbolic_form) for name, m in self.matrices.items()},
+            "matrices": {name: m.to_dict(symbolic_form, format) for name, m in self.matrices.items()},
         }
 
 
@@ -269,8 +286,9 @@ def _determinant_text(d: Definition, style: Style) -> Text:
 def read_document(source: str | PathLike[str]) -> Any:
     try:
         text = Path(source).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise TopologyError([error(Code.INVALID_DOCUMENT, f"Cannot read {source}: {exc.strerror or exc}.")]) from None
+    except (OSError, ValueError) as exc:  # ValueError: a path with a null byte
+        reason = getattr(exc, "strerror", None) or exc
+        raise TopologyError([error(Code.INVALID_DOCUMENT, f"Cannot read {source}: {reason}.")]) from None
     try:
         return json.loads(text)
     except (json.JSONDecodeError, RecursionError) as exc:
@@ -417,7 +435,7 @@ def _build_model(source: Source, symbolic: bool, numeric: bool) -> Model:
     topology = load(source)
     values = symbol_values(topology)
     missing = [name for name, value in values.items() if value is None]
-    diagnostics: list[Diagnostic] = _topology_warnings(topology, values)
+    diagnostics: list[Diagnostic] = value_warnings(topology, values)
 
     run_numeric = numeric and not missing
     run_symbolic = symbolic or not run_numeric  # structure needs one pass at least
@@ -428,27 +446,19 @@ def _build_model(source: Source, symbolic: bool, numeric: bool) -> Model:
         num = sym if (sym is not None and not values) else _Pass(topology, NumericArithmetic(values))
     structure = sym if sym is not None else num
     assert structure is not None
-    diagnostics += _structure_diagnostics(topology, structure)
+    diagnostics += structure_diagnostics(topology, structure.one, structure.two, structure.arithmetic)
     if (
         sym is not None
         and num is not None
         and num is not sym
         and (num.two.coordinates != sym.two.coordinates or num.two.rank != sym.two.rank)
     ):
-        diagnostics.append(_value_dependent(topology, sym, num))
+        diagnostics.append(value_dependent_structure(sym.one, sym.two, num.two))
         num = None
     if num is not None and num.two.singularities and structure is not num:
-        diagnostics += [_singular(structure.one, s) for s in num.two.singularities]
+        diagnostics += [singular_mass_matrix(structure.one, s) for s in num.two.singularities]
     if missing:
-        used = symbols_used(topology)
-        diagnostics.append(
-            warning(
-                Code.MISSING_VALUES,
-                f"These symbols have no value, so there is no numeric model: {', '.join(missing)}. Give each a "
-                '"value" to get numbers.',
-                sorted({cid for name in missing for cid in used[name]}),
-            )
-        )
+        diagnostics.append(missing_values(topology, missing))
     if any(d.is_error for d in diagnostics):
         raise TopologyError(diagnostics)
 
@@ -582,127 +592,3 @@ class _Pass:
             "C": two.C,
             "D": {},
         }
-
-
-# -- diagnostics found by computing ---------------------------------------------------------
-
-
-def _topology_warnings(topology: Topology, values: Mapping[str, sympy.Rational | None]) -> list[Diagnostic]:
-    out: list[Diagnostic] = []
-    for index, c in enumerate(topology.components):
-        if not isinstance(c, PlanetaryGear) or c.n_planets != 1:
-            continue
-        teeth = [c.teeth_sun, c.teeth_ring, c.teeth_planets[0]]
-        if any(t is None for t in teeth):
-            continue
-        known = [t.value if t.symbol is None else values.get(t.symbol) for t in teeth if t is not None]
-        if any(v is None for v in known):
-            continue
-        z_s, z_r, z_p = known
-        assert z_s is not None and z_r is not None and z_p is not None
-        if z_s != z_r and z_r != z_s + 2 * z_p:  # z_S = z_R: a (bevel) differential
-            out.append(
-                warning(
-                    Code.PLANETARY_TEETH_MISMATCH,
-                    f"The planetary set '{c.id}' has z_S = {z_s}, z_R = {z_r}, z_P = {z_p}, but a simple "
-                    f"planetary set needs z_R = z_S + 2 z_P = {z_s + 2 * z_p} for the planets to fit. "
-                    "The model uses the numbers as given.",
-                    [c.id],
-                    pointer("components", index),
-                )
-            )
-    return out
-
-
-def _structure_diagnostics(topology: Topology, structure: _Pass) -> list[Diagnostic]:
-    one, two, arithmetic = structure.one, structure.two, structure.arithmetic
-    out: list[Diagnostic] = []
-    index_of = {c.id: i for i, c in enumerate(topology.components)}
-    for red in two.redundancies:
-        row = one.constraints[red.row]
-        others = [one.constraints[r].component for r in red.implied_by]
-        out.append(
-            warning(
-                Code.REDUNDANT_CONSTRAINT,
-                f"The constraint of '{row.component}' already follows from {quote_ids(dict.fromkeys(others))} "
-                "(a closed loop whose ratios agree). It is redundant: the model is fine, but check that the loop is "
-                "intended.",
-                list(dict.fromkeys([row.component, *others])),
-                pointer("components", index_of[row.component]),
-            )
-        )
-    grounded = {one.state_index[g.shaft] for g in topology.of_type(Ground)}
-    locked = two.kinematics.locked_states() - grounded
-    # Shafts held by engaged clutches to grounded ones are a shift state, not a mistake: warn
-    # about shafts that cannot turn whatever the clutches do, and about contradictions.
-    permanently_locked: set[int] = set()
-    if locked:
-        permanent_rows = [c for c in one.constraints if not isinstance(topology.by_id(c.component), Clutch)]
-        permanently_locked = kinematics(len(one.states), permanent_rows, arithmetic).locked_states()
-    for cluster in two.clusters:
-        components = list(dict.fromkeys(one.constraints[r].component for r in cluster.rows))
-        has_ground = any(isinstance(topology.by_id(c), Ground) for c in components)
-        held = [
-            s
-            for s in cluster.states
-            if s in locked and one.states[s].kind == "speed" and (not has_ground or s in permanently_locked)
-        ]
-        if not held:
-            continue
-        ids = [one.states[s].id for s in held]
-        if has_ground:
-            roots = [one.states[s].id for s in cluster.states if s in grounded]
-            message = (
-                f"{'Shaft' if len(ids) == 1 else 'Shafts'} {quote_ids(ids)} can never turn: gears or planetary sets "
-                f"tie {'it' if len(ids) == 1 else 'them'} to grounded shaft(s) {quote_ids(roots)} whatever the clutches do."
-            )
-        else:
-            message = (
-                f"The constraints of {quote_ids(components)} contradict each other and force "
-                f"{quote_ids(ids)} to stand still although nothing is grounded (for example a closed loop of gears whose "
-                "ratios do not multiply to one, or clutches that lock a set against itself)."
-            )
-        out.append(warning(Code.LOCKED_SHAFTS, message, ids + [c for c in components if c not in ids]))
-    if not two.coordinates:
-        out.append(
-            warning(
-                Code.FULLY_LOCKED,
-                "The whole drivetrain is locked: nothing can move, so the model has no coordinates and empty matrices.",
-            )
-        )
-    for pg_index, c in enumerate(topology.components):
-        if isinstance(c, PlanetaryGear) and not any(row.component == c.id for row in one.constraints):
-            out.append(
-                warning(
-                    Code.INEFFECTIVE_PLANETARY,
-                    f"The planetary set '{c.id}' connects too few members to constrain anything (a planetary set "
-                    "has two degrees of freedom: connect at least three members).",
-                    [c.id],
-                    pointer("components", pg_index),
-                )
-            )
-    out += [_singular(one, s) for s in two.singularities]
-    return out
-
-
-def _singular(one: StepOne, singularity: Singularity) -> Diagnostic:
-    ids = [one.states[s].id for s in singularity.moving]
-    return error(
-        Code.SINGULAR_MASS_MATRIX,
-        f"{'Shaft' if len(ids) == 1 else 'Shafts'} {quote_ids(ids)} can move without moving any inertia, so "
-        "the mass matrix M_q is singular and the motion is undetermined. Give one of them an inertia, or "
-        "connect or ground them.",
-        ids,
-    )
-
-
-def _value_dependent(topology: Topology, sym: _Pass, num: _Pass) -> Diagnostic:
-    components = sorted({c.component for c in sym.one.constraints})
-    return warning(
-        Code.VALUE_DEPENDENT_STRUCTURE,
-        f"At the given values the constraints have rank {num.two.rank}, but for general values of the symbols rank "
-        f"{sym.two.rank}: the symbolic model (coordinates {', '.join(sym.one.states[s].id for s in sym.two.coordinates)}) "
-        "does not hold at these values, so no numeric model is given. Replace the symbols of the teeth counts in the "
-        "loop by fixed numbers to get the model at these values.",
-        components,
-    )

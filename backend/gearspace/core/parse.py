@@ -2,6 +2,10 @@
 
 The checks mirror ``shared-schema/topology.schema.json`` (a test keeps them in agreement) and
 add what a schema cannot say: references between components, unique ids, one value per symbol.
+What each component type has (fields, ports and the shaft kind each names, parameters and their
+kinds) and the limits are read from ``component_table.py``, generated from the schema; every
+type is built by the same code (``_Parser.component``), with its class from ``CLASSES`` and the
+reader of its own fields, if any, from ``FIELD_READERS`` (docs/engine.md, "The component table").
 Nothing here evaluates or parses user strings: symbol names are matched against a pattern and
 become plain ``sympy.Symbol`` names.
 """
@@ -11,16 +15,16 @@ from __future__ import annotations
 import math
 import numbers
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 import sympy
 
+from .component_table import COMPONENTS, DOCUMENT_FIELDS, LIMITS, ComponentSpec
 from .diagnostics import Code, Diagnostic, error, pointer
 from .migrate import migrate_document
 from .topology import (
-    PORTS,
     Clutch,
     Component,
     FlexibleShaft,
@@ -35,50 +39,43 @@ from .topology import (
     TorsionSensor,
 )
 
-ID_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
-SYMBOL_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
-MAX_ID_LENGTH = 64
-MAX_LABEL_LENGTH = 200
-MAX_NAME_LENGTH = 200
-MAX_DESCRIPTION_LENGTH = 10_000
+# The limits of the schema (component_table.py, generated from it).
+ID_PATTERN = re.compile(LIMITS.id_pattern)
+SYMBOL_PATTERN = re.compile(LIMITS.symbol_pattern)
+MAX_ID_LENGTH = LIMITS.id_max_length
+MAX_SYMBOL_LENGTH = LIMITS.symbol_max_length
+MAX_LABEL_LENGTH = LIMITS.label_max_length
+MAX_NAME_LENGTH = LIMITS.name_max_length
+MAX_DESCRIPTION_LENGTH = LIMITS.description_max_length
 # Beyond these a number is a typo, and floats of the results would overflow.
-MAX_PARAMETER = 1e15
-MAX_PARAMETER_EXACT = sympy.Integer(10**15)
-MAX_TEETH = 100_000
+MAX_PARAMETER = LIMITS.parameter_max
+MAX_PARAMETER_EXACT = sympy.Integer(int(MAX_PARAMETER))
+MIN_TEETH = LIMITS.teeth_min
+MAX_TEETH = LIMITS.teeth_max
 MAX_DIAGNOSTICS = 200  # a broken 1 MiB document can have 100,000 problems; nobody reads past the first
 
-TOP_LEVEL_FIELDS = {"schema_version", "name", "description", "components", "state_priority", "layout"}
+TOP_LEVEL_FIELDS = set(DOCUMENT_FIELDS)
 
-# Parameter kinds: how a value is checked.
+# Parameter kinds: how a value is checked (x-gearspace-parameter-kind in the schema).
 NONNEGATIVE, POSITIVE, TEETH = "nonnegative", "positive", "teeth"
 
-# Fields of each component type besides id, type, label and ports.
-PARAMETERS: dict[str, dict[str, str]] = {
-    "rigid_shaft": {"inertia": NONNEGATIVE, "damping": NONNEGATIVE},
-    "flexible_shaft": {"stiffness": POSITIVE, "damping": NONNEGATIVE},
-    "ground": {},
-    "spur_gear": {"teeth_primary": TEETH, "teeth_secondary": TEETH},
-    "planetary_gear": {},  # teeth handled by hand: optional sun/ring, a list for planets
-    "clutch": {},
-    "torque_input": {},
-    "speed_sensor": {},
-    "torsion_sensor": {},
-}
-OTHER_FIELDS: dict[str, set[str]] = {
-    "planetary_gear": {"teeth_sun", "teeth_ring", "teeth_planets"},
-    "clutch": {"engaged"},
-}
-TYPE_NAMES = {
-    "rigid_shaft": "rigid shaft",
-    "flexible_shaft": "flexible shaft",
-    "ground": "ground",
-    "spur_gear": "spur gear",
-    "planetary_gear": "planetary gear set",
-    "clutch": "clutch",
-    "torque_input": "torque input",
-    "speed_sensor": "speed sensor",
-    "torsion_sensor": "torsion sensor",
-}
+# Names of the component types in messages: "spur gear", "planetary gear set", ...
+TYPE_NAMES = {ctype: spec.name.lower() for ctype, spec in COMPONENTS.items()}
+# The types whose components are states (rigid shafts: speeds, flexible shafts: torsions).
+STATE_TYPES = frozenset(ctype for ctype, spec in COMPONENTS.items() if spec.state)
+# Fields every component may have whatever its type; the rest are its ports and parameters.
+COMMON_FIELDS = ("id", "type", "label", "ports")
+
+
+def generic_parameters(spec: ComponentSpec) -> list[str]:
+    """The parameters the generic reader checks: the required single ones (inertia, teeth_primary, ...)."""
+    return [p.name for p in spec.parameters if p.required and not p.many]
+
+
+def own_fields(spec: ComponentSpec) -> list[str]:
+    """The fields a type's reader (FIELD_READERS) checks: what is neither common nor generic."""
+    generic = set(COMMON_FIELDS) | set(generic_parameters(spec))
+    return [name for name in spec.fields if name not in generic]
 
 
 def is_number(value: object) -> bool:
@@ -175,7 +172,7 @@ class _Parser:
                 )
                 return None
             symbol = raw.get("symbol")
-            if not isinstance(symbol, str) or not SYMBOL_PATTERN.fullmatch(symbol) or len(symbol) > MAX_ID_LENGTH:
+            if not isinstance(symbol, str) or not SYMBOL_PATTERN.fullmatch(symbol) or len(symbol) > MAX_SYMBOL_LENGTH:
                 shown = repr(symbol)[:80]
                 self.err(
                     Code.INVALID_SYMBOL_NAME,
@@ -188,9 +185,8 @@ class _Parser:
             if "value" not in raw or raw["value"] is None:
                 return Parameter(symbol, None)
             value = self.number(raw["value"], kind, cid, what, pointer_join(path, "value"))
-            if value is None:
+            if value is None or not self.note_symbol_value(symbol, value, cid, pointer_join(path, "value")):
                 return None
-            self.note_symbol_value(symbol, value, cid, pointer_join(path, "value"))
             return Parameter(symbol, value)
         self.err(
             Code.INVALID_PARAMETER,
@@ -216,7 +212,7 @@ class _Parser:
             return None
         value = exact(raw)  # the checks compare exact values, whatever type the number came as
         if kind == TEETH:
-            if value.q != 1 or value < 1:
+            if value.q != 1 or value < MIN_TEETH:
                 self.err(
                     Code.INVALID_TEETH_COUNT,
                     f"The {what} of '{cid}' is {shown}: a number of teeth is a whole number of at least 1.",
@@ -257,11 +253,13 @@ class _Parser:
             return None
         return value
 
-    def note_symbol_value(self, symbol: str, value: sympy.Rational, cid: str, path: str) -> None:
+    def note_symbol_value(self, symbol: str, value: sympy.Rational, cid: str, path: str) -> bool:
+        """Remember the first value of a symbol; False (and an error) when it had another one."""
         first = self.symbol_values.get(symbol)
         if first is None:
             self.symbol_values[symbol] = (value, cid, path)
-        elif first[0] != value:
+            return True
+        if first[0] != value:
             self.err(
                 Code.CONFLICTING_SYMBOL_VALUES,
                 f"The symbol {symbol} has the value {first[0]} at '{first[1]}' but {value} at '{cid}': "
@@ -269,24 +267,27 @@ class _Parser:
                 sorted({first[1], cid}),
                 path,
             )
+            return False
+        return True
 
     # -- components -------------------------------------------------------------------------
 
     def component(self, raw: Mapping[str, Any], index: int, cid: str) -> Component | None:
+        """The component, read as its row of the component table says (ports, parameters), and
+        its type's own fields by its reader (FIELD_READERS); ``None`` after reporting an error."""
         base = pointer("components", index)
         ctype = raw["type"]
-        known = {"id", "type", "label", "ports"} | set(PARAMETERS[ctype]) | OTHER_FIELDS.get(ctype, set())
-        if not PORTS[ctype]:
-            known.discard("ports")
-        before = len(self.diagnostics)
+        spec = COMPONENTS[ctype]
+        ok = True
         for key in raw:
-            if key not in known:
+            if key not in spec.fields:
                 self.err(
                     Code.UNKNOWN_FIELD,
-                    f"'{cid}' ({TYPE_NAMES[ctype]}) has an unknown field '{key}'. Allowed: {', '.join(sorted(known))}.",
+                    f"'{cid}' ({TYPE_NAMES[ctype]}) has an unknown field '{key}'. Allowed: {', '.join(sorted(spec.fields))}.",
                     [cid],
                     pointer_join(base, key),
                 )
+                ok = False
         label = raw.get("label")
         if "label" in raw and (not isinstance(label, str) or len(label) > MAX_LABEL_LENGTH):
             self.err(
@@ -295,47 +296,22 @@ class _Parser:
                 [cid],
                 pointer_join(base, "label"),
             )
-        params: dict[str, Parameter | None] = {}
-        for name, kind in PARAMETERS[ctype].items():
-            params[name] = self.required_parameter(raw, name, kind, cid, base)
-        ports = self.ports(raw, ctype, cid, base)
-        if ctype == "planetary_gear":
-            return self.planetary(raw, cid, base, ports, label if isinstance(label, str) else None, before)
-        if ctype == "clutch":
-            engaged = raw.get("engaged")
-            if "engaged" not in raw:
-                self.err(
-                    Code.MISSING_FIELD,
-                    f"The clutch '{cid}' needs 'engaged': true (locked) or false (slipping).",
-                    [cid],
-                    pointer_join(base, "engaged"),
-                )
-            elif not isinstance(engaged, (bool, np.bool_)):
-                self.err(
-                    Code.INVALID_FIELD,
-                    f"'engaged' of the clutch '{cid}' must be true or false, not {type_name(engaged)}.",
-                    [cid],
-                    pointer_join(base, "engaged"),
-                )
-        if len(self.diagnostics) > before or ports is None:
+            ok = False
+        fields: dict[str, Any] = {}
+        kinds = {p.name: p.kind for p in spec.parameters}
+        for name in generic_parameters(spec):
+            fields[name] = self.required_parameter(raw, name, kinds[name], cid, base)
+            ok = ok and fields[name] is not None
+        ports = self.ports(raw, spec, cid, base)
+        reader = FIELD_READERS.get(ctype)
+        if reader is not None:
+            own = reader(self, raw, cid, base, ports)
+            if own is None:
+                return None
+            fields.update(own)
+        if not ok or ports is None:
             return None
-        lab = label if isinstance(label, str) else None
-        p = {k: v for k, v in params.items() if v is not None}
-        if ctype == "rigid_shaft":
-            return RigidShaft(cid, p["inertia"], p["damping"], lab)
-        if ctype == "flexible_shaft":
-            return FlexibleShaft(cid, ports["a"], ports["b"], p["stiffness"], p["damping"], lab)
-        if ctype == "ground":
-            return Ground(cid, ports["shaft"], lab)
-        if ctype == "spur_gear":
-            return SpurGear(cid, ports["primary"], ports["secondary"], p["teeth_primary"], p["teeth_secondary"], lab)
-        if ctype == "clutch":
-            return Clutch(cid, ports["a"], ports["b"], bool(raw["engaged"]), lab)
-        if ctype == "torque_input":
-            return TorqueInput(cid, ports["shaft"], lab)
-        if ctype == "speed_sensor":
-            return SpeedSensor(cid, ports["shaft"], lab)
-        return TorsionSensor(cid, ports["flexible_shaft"], lab)
+        return CLASSES[ctype](id=cid, label=label if isinstance(label, str) else None, **{**ports, **fields})
 
     def required_parameter(self, raw: Mapping[str, Any], name: str, kind: str, cid: str, base: str) -> Parameter | None:
         what = name.replace("_", " ")
@@ -344,10 +320,13 @@ class _Parser:
             return None
         return self.parameter(raw[name], kind, cid, what, pointer_join(base, name))
 
-    def ports(self, raw: Mapping[str, Any], ctype: str, cid: str, base: str) -> dict[str, Any] | None:
-        names = PORTS[ctype]
+    def ports(self, raw: Mapping[str, Any], spec: ComponentSpec, cid: str, base: str) -> dict[str, Any] | None:
+        """The port values by port name (a nullable port may be ``None``, a list port a tuple),
+        or ``None`` after reporting an error."""
+        names = [port.name for port in spec.ports]
         if not names:
             return {}
+        type_name_ = TYPE_NAMES[spec.type]
         path = pointer_join(base, "ports")
         ports = raw.get("ports")
         if not isinstance(ports, dict):
@@ -355,7 +334,7 @@ class _Parser:
             if "ports" not in raw:
                 self.err(
                     Code.MISSING_PORT,
-                    f"'{cid}' ({TYPE_NAMES[ctype]}) has no 'ports'; it needs {expected}.",
+                    f"'{cid}' ({type_name_}) has no 'ports'; it needs {expected}.",
                     [cid],
                     path,
                 )
@@ -367,29 +346,30 @@ class _Parser:
             if key not in names:
                 self.err(
                     Code.UNKNOWN_FIELD,
-                    f"'{cid}' ({TYPE_NAMES[ctype]}) has no port '{key}'. Its ports: {', '.join(names)}.",
+                    f"'{cid}' ({type_name_}) has no port '{key}'. Its ports: {', '.join(names)}.",
                     [cid],
                     pointer_join(path, key),
                 )
                 ok = False
         out: dict[str, Any] = {}
-        for name in names:
+        for port in spec.ports:
+            name = port.name
             value = ports.get(name)
-            if ctype == "planetary_gear":
-                if name == "planets":
-                    if value is None:
-                        out[name] = None
-                    elif isinstance(value, list) and all(v is None or isinstance(v, str) for v in value):
-                        out[name] = tuple(value)
-                    else:
-                        self.err(
-                            Code.INVALID_PORT,
-                            f"'planets' of '{cid}' must be a list with one shaft id (or null) per planet set.",
-                            [cid],
-                            pointer_join(path, name),
-                        )
-                        ok = False
-                elif value is None or isinstance(value, str):
+            if port.many:  # a list port (the planets): absent or null, or one id or null per entry
+                if value is None:
+                    out[name] = None
+                elif isinstance(value, list) and all(v is None or isinstance(v, str) for v in value):
+                    out[name] = tuple(value)
+                else:
+                    self.err(
+                        Code.INVALID_PORT,
+                        f"'{name}' of '{cid}' must be a list with one shaft id (or null) per planet set.",
+                        [cid],
+                        pointer_join(path, name),
+                    )
+                    ok = False
+            elif port.nullable:  # a member that may be left unconnected (absent or null)
+                if value is None or isinstance(value, str):
                     out[name] = value
                 else:
                     self.err(
@@ -399,12 +379,10 @@ class _Parser:
                         pointer_join(path, name),
                     )
                     ok = False
-                continue
-            if name not in ports or value is None:
-                target = "flexible shaft" if ctype == "torsion_sensor" else "rigid shaft"
+            elif name not in ports or value is None:
                 self.err(
                     Code.MISSING_PORT,
-                    f"The port '{name}' of '{cid}' ({TYPE_NAMES[ctype]}) is not connected to a {target}.",
+                    f"The port '{name}' of '{cid}' ({type_name_}) is not connected to a {TYPE_NAMES[port.target]}.",
                     [cid],
                     pointer_join(path, name),
                 )
@@ -421,15 +399,41 @@ class _Parser:
                 out[name] = value
         return out if ok else None
 
-    def planetary(
-        self,
-        raw: Mapping[str, Any],
-        cid: str,
-        base: str,
-        ports: dict[str, Any] | None,
-        label: str | None,
-        before: int,
-    ) -> PlanetaryGear | None:
+    # -- the fields of one type (FIELD_READERS) ------------------------------------------------
+    #
+    # Each reads and checks the fields of its type that the table's generic reading leaves to it
+    # (own_fields), reports what is wrong and returns them as keyword arguments of the type's
+    # class, or None when one of them is wrong. ``ports`` is what self.ports read (None when the
+    # ports were wrong: the reader still checks the rest).
+
+    def clutch_fields(
+        self, raw: Mapping[str, Any], cid: str, base: str, ports: dict[str, Any] | None
+    ) -> dict[str, Any] | None:
+        engaged = raw.get("engaged")
+        if "engaged" not in raw:
+            self.err(
+                Code.MISSING_FIELD,
+                f"The clutch '{cid}' needs 'engaged': true (locked) or false (slipping).",
+                [cid],
+                pointer_join(base, "engaged"),
+            )
+            return None
+        if not isinstance(engaged, (bool, np.bool_)):
+            self.err(
+                Code.INVALID_FIELD,
+                f"'engaged' of the clutch '{cid}' must be true or false, not {type_name(engaged)}.",
+                [cid],
+                pointer_join(base, "engaged"),
+            )
+            return None
+        return {"engaged": bool(engaged)}
+
+    def planetary_fields(
+        self, raw: Mapping[str, Any], cid: str, base: str, ports: dict[str, Any] | None
+    ) -> dict[str, Any] | None:
+        """The teeth counts (the sun's and ring's when given or needed, one per planet set) and
+        the planet ports (one per planet set, None for each when absent)."""
+        ok = True
         teeth_planets_raw = raw.get("teeth_planets")
         teeth_planets: list[Parameter | None] = []
         tp_path = pointer_join(base, "teeth_planets")
@@ -440,6 +444,7 @@ class _Parser:
                 [cid],
                 tp_path,
             )
+            ok = False
         elif not isinstance(teeth_planets_raw, list) or not teeth_planets_raw:
             self.err(
                 Code.INVALID_PARAMETER,
@@ -447,11 +452,13 @@ class _Parser:
                 [cid],
                 tp_path,
             )
+            ok = False
         else:
             for i, item in enumerate(teeth_planets_raw):
                 teeth_planets.append(
                     self.parameter(item, TEETH, cid, f"teeth count of planet set {i + 1}", pointer_join(tp_path, i))
                 )
+            ok = all(p is not None for p in teeth_planets)
         teeth: dict[str, Parameter | None] = {}
         for member in ("sun", "ring"):
             key = f"teeth_{member}"
@@ -459,6 +466,7 @@ class _Parser:
                 teeth[member] = self.parameter(
                     raw[key], TEETH, cid, f"teeth count of the {member}", pointer_join(base, key)
                 )
+                ok = ok and teeth[member] is not None
             else:
                 teeth[member] = None
                 if ports is not None and ports.get(member) is not None:
@@ -468,11 +476,12 @@ class _Parser:
                         [cid],
                         pointer_join(base, key),
                     )
+                    ok = False
+        planets: tuple[str | None, ...] = ()
         if ports is not None:
             planets = ports["planets"]
             if planets is None:
                 planets = (None,) * len(teeth_planets)
-                ports["planets"] = planets
             elif teeth_planets and len(planets) != len(teeth_planets):
                 self.err(
                     Code.PLANET_COUNT_MISMATCH,
@@ -480,19 +489,15 @@ class _Parser:
                     [cid],
                     pointer_join(base, "ports", "planets"),
                 )
-        if len(self.diagnostics) > before or ports is None:
+                ok = False
+        if not ok:
             return None
-        return PlanetaryGear(
-            cid,
-            ports["sun"],
-            ports["ring"],
-            ports["carrier"],
-            tuple(ports["planets"]),
-            teeth["sun"],
-            teeth["ring"],
-            tuple(p for p in teeth_planets if p is not None),
-            label,
-        )
+        return {
+            "planets": planets,
+            "teeth_sun": teeth["sun"],
+            "teeth_ring": teeth["ring"],
+            "teeth_planets": tuple(p for p in teeth_planets if p is not None),
+        }
 
     # -- document ---------------------------------------------------------------------------
 
@@ -556,8 +561,8 @@ class _Parser:
                     pointer_join(path, "id"),
                 )
                 continue
-            if not isinstance(ctype, str) or ctype not in PORTS:
-                known = ", ".join(PORTS)
+            if not isinstance(ctype, str) or ctype not in COMPONENTS:
+                known = ", ".join(COMPONENTS)
                 self.err(
                     Code.UNKNOWN_COMPONENT_TYPE if "type" in raw else Code.MISSING_FIELD,
                     f"'{cid}' has the type {repr(ctype)[:60] if 'type' in raw else '(none)'}; known types: {known}.",
@@ -596,10 +601,11 @@ class _Parser:
             ctype = raw["type"]
             wiring = raw_connections(raw)
             base = pointer("components", index, "ports")
-            wanted = "flexible_shaft" if ctype == "torsion_sensor" else "rigid_shaft"
+            targets = {p.name: p.target for p in COMPONENTS[ctype].ports}
             seen: dict[str, str] = {}
             for port, target in wiring:
                 path = pointer_join(base, *port.split("/"))
+                wanted = targets[port.split("/")[0]]
                 if target not in types:
                     self.err(
                         Code.UNKNOWN_SHAFT,
@@ -644,7 +650,7 @@ class _Parser:
         teeth_symbols: dict[str, str] = {}
         for c in components:
             for name, param in c.parameters().items():
-                if name.startswith("teeth") and param.symbol is not None:
+                if parameter_kind(c.type, name) == TEETH and param.symbol is not None:
                     teeth_symbols.setdefault(param.symbol, c.id)
         for symbol, cid in teeth_symbols.items():
             entry = self.symbol_values.get(symbol)
@@ -674,7 +680,7 @@ class _Parser:
                     [],
                     path,
                 )
-            elif types[sid] not in ("rigid_shaft", "flexible_shaft"):
+            elif types[sid] not in STATE_TYPES:
                 self.err(
                     Code.NOT_A_STATE,
                     f"state_priority names '{sid}', a {TYPE_NAMES.get(types[sid], types[sid])}; only rigid shafts (speeds) and flexible shafts (torsions) are states.",
@@ -706,6 +712,34 @@ class _Parser:
         return out
 
 
+# The per-type part of building a component (the rest is read as the component table says):
+# the class the engine computes with, whose fields are named as the document's ports and
+# parameters (its physics: core/assembly.py), and the readers of the fields that are the type's
+# own (own_fields: a clutch's state, a planetary set's teeth counts and planet ports).
+CLASSES: dict[str, Callable[..., Component]] = {
+    "rigid_shaft": RigidShaft,
+    "flexible_shaft": FlexibleShaft,
+    "ground": Ground,
+    "spur_gear": SpurGear,
+    "planetary_gear": PlanetaryGear,
+    "clutch": Clutch,
+    "torque_input": TorqueInput,
+    "speed_sensor": SpeedSensor,
+    "torsion_sensor": TorsionSensor,
+}
+FieldReader = Callable[[_Parser, Mapping[str, Any], str, str, "dict[str, Any] | None"], "dict[str, Any] | None"]
+FIELD_READERS: dict[str, FieldReader] = {
+    "planetary_gear": _Parser.planetary_fields,
+    "clutch": _Parser.clutch_fields,
+}
+assert set(CLASSES) == set(COMPONENTS), "every type of the schema needs its class (and a reader of its own fields)"
+
+
+def parameter_kind(ctype: str, name: str) -> str:
+    """The kind of a parameter of ``Component.parameters()`` ("teeth_planets/0" is a teeth count)."""
+    return next(p.kind for p in COMPONENTS[ctype].parameters if p.name == name.split("/")[0])
+
+
 def _is_coordinate(value: object) -> bool:
     """A number that is a finite float (a layout position)."""
     if not is_number(value):
@@ -730,9 +764,10 @@ def raw_connections(raw: Mapping[str, Any]) -> list[tuple[str, str]]:
     if not isinstance(ports, dict):
         return []
     out: list[tuple[str, str]] = []
-    for name in PORTS[raw["type"]]:
+    for port in COMPONENTS[raw["type"]].ports:
+        name = port.name
         value = ports.get(name)
-        if name == "planets" and isinstance(value, list):
+        if port.many and isinstance(value, list):
             out += [(f"planets/{i}", v) for i, v in enumerate(value) if isinstance(v, str)]
         elif isinstance(value, str):
             out.append((name, value))

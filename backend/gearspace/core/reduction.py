@@ -28,7 +28,7 @@ from sympy.polys.matrices import DomainMatrix
 
 from .arithmetic import Arithmetic, Element
 from .assembly import Constraint, Sparse, StepOne
-from .fields import Determinant, Field, RationalFunctionField
+from .fields import Determinant, Field, RationalField, RationalFunctionField
 
 
 @dataclass
@@ -310,7 +310,8 @@ def _project(
         out.determinants.append(ClusterDeterminant(coords, solved.determinant, field))
         solution, denominators = solved.rows, solved.denominators
     else:
-        rational = field.solve(M, rhs) if n > 1 else [[v / M[0][0] for v in rhs[0]]] if M[0][0] else None
+        assert isinstance(field, RationalField)
+        rational = field.solve(M, rhs)
         if rational is None:
             return Singularity(cluster, _massless_motion(states, G, M, field))
         solution, denominators = rational, None
@@ -327,28 +328,9 @@ def _project(
 
 
 def _massless_motion(states: list[int], G: dict[int, dict[int, Any]], M: list[list[Any]], field: Field) -> list[int]:
-    """The states that move along a motion of zero kinetic energy (a null vector of M)."""
-    n = len(M)
-    rows = [list(r) for r in M]
-    pivots: list[int] = []
-    for col in range(n):  # Gauss-Jordan to reduced row echelon form
-        r = len(pivots)
-        pivot = next((i for i in range(r, n) if rows[i][col]), None)
-        if pivot is None:
-            continue
-        rows[r], rows[pivot] = rows[pivot], rows[r]
-        inverse = field.one / rows[r][col]
-        rows[r] = [v * inverse for v in rows[r]]
-        for i in range(n):
-            if i != r and rows[i][col]:
-                factor = rows[i][col]
-                rows[i] = [a - factor * b for a, b in zip(rows[i], rows[r])]
-        pivots.append(col)
-    free = next(c for c in range(n) if c not in pivots)
-    motion = [field.zero] * n
-    motion[free] = field.one
-    for i, p in enumerate(pivots):
-        motion[p] = -rows[i][free]
+    """The states that move along a motion of zero kinetic energy (a null vector of M, through
+    the cluster's J_x block G)."""
+    motion = field.null_vector(M)
     moving = []
     for s in states:
         speed = field.zero

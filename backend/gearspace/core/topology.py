@@ -14,6 +14,8 @@ from typing import Any, TypeVar
 
 import sympy
 
+from .component_table import COMPONENTS, MODEL_NEUTRAL
+
 SCHEMA_VERSION = 1
 
 
@@ -213,17 +215,9 @@ Component = (
 )
 C = TypeVar("C", bound=Component)
 
-# Port field names per component type, as in the document's "ports" object.
+# Port field names per component type, as in the document's "ports" object (from the schema).
 PORTS: dict[str, tuple[str, ...]] = {
-    "rigid_shaft": (),
-    "flexible_shaft": ("a", "b"),
-    "ground": ("shaft",),
-    "spur_gear": ("primary", "secondary"),
-    "planetary_gear": ("sun", "ring", "carrier", "planets"),
-    "clutch": ("a", "b"),
-    "torque_input": ("shaft",),
-    "speed_sensor": ("shaft",),
-    "torsion_sensor": ("flexible_shaft",),
+    ctype: tuple(port.name for port in spec.ports) for ctype, spec in COMPONENTS.items()
 }
 
 
@@ -293,6 +287,29 @@ class Topology:
         if layout and self.layout:
             doc["layout"] = {k: dict(v) for k, v in self.layout.items()}
         return doc
+
+    def model_document(self) -> dict[str, Any]:
+        """The document without what does not change the model (:func:`without_model_neutral`):
+        equal model documents give equal models (the service's cache key)."""
+        return without_model_neutral(self.to_document())
+
+
+def without_model_neutral(doc: Mapping[str, Any]) -> dict[str, Any]:
+    """A document without the fields the schema marks ``x-gearspace-model-neutral`` (the name,
+    the description, the layout and the components' labels), which do not change the model.
+
+    Examples
+    --------
+    >>> without_model_neutral({"schema_version": 1, "name": "n", "components": [{"id": "s", "label": "S"}]})
+    {'schema_version': 1, 'components': [{'id': 's'}]}
+    """
+    out = {k: v for k, v in doc.items() if k not in MODEL_NEUTRAL.document}
+    if isinstance(out.get("components"), list):
+        out["components"] = [
+            {k: v for k, v in c.items() if k not in MODEL_NEUTRAL.component} if isinstance(c, Mapping) else c
+            for c in out["components"]
+        ]
+    return out
 
 
 def component_to_json(c: Component, *, labels: bool = True) -> dict[str, Any]:

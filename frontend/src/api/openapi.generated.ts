@@ -35,7 +35,7 @@ export interface paths {
         put?: never;
         /**
          * Compute the state-space model
-         * @description Step I (M_bar, A_bar, B_bar, C_bar, J_f) and Step II (J_x, M_q, A_q, B_q, A, B, C, D), each with row and column labels, symbolically and numerically. Symbolic entries are sympy text (`sympy.sympify` reads them, with the parameter symbols and the names in `definitions` as the only names) and LaTeX, in one of two forms (`symbolic_form`): `compact` (default): polynomials collected by the inertias, dampings and stiffnesses with factored teeth-count coefficients, and the rows of A and B of each rigid cluster with a multi-term mass-matrix determinant written over its name `Delta_k`, defined once in `definitions`; `expanded`: every entry one rational function of the parameters, `definitions` empty. Substituting the values into either form gives the numeric matrices exactly.
+         * @description Step I (M_bar, A_bar, B_bar, C_bar, J_f) and Step II (J_x, M_q, A_q, B_q, A, B, C, D), each with row and column labels, symbolically and numerically. Symbolic entries are sympy text (`sympy.sympify` reads them, with the parameter symbols and the names in `definitions` as the only names) and LaTeX, in one of two forms (`symbolic_form`): `compact` (default): polynomials collected by the inertias, dampings and stiffnesses with factored teeth-count coefficients, and the rows of A and B of each rigid cluster with a multi-term mass-matrix determinant written over its name `Delta_k`, defined once in `definitions`; `expanded`: every entry one rational function of the parameters, `definitions` empty. Substituting the values into either form gives the numeric matrices exactly. Each matrix's `symbolic` and `numeric` are dense (a list of rows) or sparse (`{"shape": [rows, cols], "entries": [[i, j, value], ...]}`: the nonzero entries, row by row, 0-based), as its `format` says (`?format=`: `dense`, `sparse`, or `auto`, the default: sparse for matrices of more than 10,000 entries).
          */
         post: operations["model_endpoint_api_v1_model_post"];
         delete?: never;
@@ -251,17 +251,26 @@ export interface components {
             /** Cols */
             cols: string[];
             /**
-             * Symbolic
-             * @description entries as sympy text (str()); null if not requested
+             * Format
+             * @description how `symbolic` and `numeric` are written: dense, a list of rows; sparse, {shape, entries} with the nonzero entries (?format=, default auto: sparse above 10,000 entries)
+             * @enum {string}
              */
-            symbolic: string[][] | null;
-            /** Latex */
+            format: "dense" | "sparse";
+            /**
+             * Symbolic
+             * @description entries as sympy text (str()), dense or sparse as `format` says; null if not requested
+             */
+            symbolic: string[][] | components["schemas"]["SparseSymbolicOut"] | null;
+            /**
+             * Latex
+             * @description the whole matrix in LaTeX, in either format; null if not requested
+             */
             latex: string | null;
             /**
              * Numeric
-             * @description entries at the parameter values; null if not requested or values are missing
+             * @description entries at the parameter values, dense or sparse as `format` says; null if not requested or values are missing
              */
-            numeric: (number | null)[][] | null;
+            numeric: (number | null)[][] | components["schemas"]["SparseNumericOut"] | null;
         };
         /** ModelResponse */
         ModelResponse: {
@@ -341,6 +350,52 @@ export interface components {
             name: string;
             /** Description */
             description: string;
+        };
+        /**
+         * SparseNumericOut
+         * @description A sparse matrix of numbers: its nonzero entries only, row by row (each row's by column).
+         */
+        SparseNumericOut: {
+            /**
+             * Shape
+             * @description [rows, cols]
+             */
+            shape: [
+                number,
+                number
+            ];
+            /**
+             * Entries
+             * @description [i, j, value]: 0-based row and column, the value (null where it overflows float64); the entries not listed are 0
+             */
+            entries: [
+                number,
+                number,
+                number | null
+            ][];
+        };
+        /**
+         * SparseSymbolicOut
+         * @description A sparse matrix of sympy text: its nonzero entries only, row by row (each row's by column).
+         */
+        SparseSymbolicOut: {
+            /**
+             * Shape
+             * @description [rows, cols]
+             */
+            shape: [
+                number,
+                number
+            ];
+            /**
+             * Entries
+             * @description [i, j, text]: 0-based row and column, the entry as sympy text; the entries not listed are "0"
+             */
+            entries: [
+                number,
+                number,
+                string
+            ][];
         };
         /** StateOut */
         StateOut: {
@@ -665,6 +720,8 @@ export type MatrixOut = components['schemas']['MatrixOut'];
 export type ModelResponse = components['schemas']['ModelResponse'];
 export type OutputOut = components['schemas']['OutputOut'];
 export type PresetSummary = components['schemas']['PresetSummary'];
+export type SparseNumericOut = components['schemas']['SparseNumericOut'];
+export type SparseSymbolicOut = components['schemas']['SparseSymbolicOut'];
 export type StateOut = components['schemas']['StateOut'];
 export type ValidateResponse = components['schemas']['ValidateResponse'];
 export type Topology = components['schemas']['Topology'];
@@ -781,6 +838,8 @@ export interface operations {
                 numeric?: boolean;
                 /** @description compact: A and B over the named determinants in `definitions` (small); expanded: every entry one rational function of the parameters (large for multi-DOF transmissions) */
                 symbolic_form?: "compact" | "expanded";
+                /** @description how each matrix's `symbolic` and `numeric` are written: dense (a list of rows), sparse (`{"shape": [rows, cols], "entries": [[i, j, value], ...]}`, the nonzeros only) or auto: sparse for a matrix of more than 10,000 entries (rows x cols), dense otherwise; each matrix's `format` says which */
+                format?: "dense" | "sparse" | "auto";
             };
             header?: never;
             path?: never;

@@ -2,6 +2,7 @@ import { useMemo } from 'react';
 import {
   COMPONENT_DEFS,
   hasMember,
+  LIMITS,
   paramNumber,
   paramSlots,
   portSlots,
@@ -25,15 +26,20 @@ import { useEditor, useEditorShallow } from '../store/hooks';
 import { NumberField, TextField, type FieldProblem } from './fields';
 import { ComponentSymbol } from './symbols';
 
+/** The largest parameter as the schema says it, 1e15. */
+const PARAMETER_MAX_TEXT = LIMITS.parameter_max.toExponential().replace('e+', 'e');
+
 function rangeCheck(kind: ParamSlot['kind']) {
   return (n: number): string | null => {
     if (kind === 'teeth') {
-      if (!Number.isInteger(n) || n < 1 || n > 100000) return 'A teeth count is a whole number from 1 to 100000.';
+      if (!Number.isInteger(n) || n < LIMITS.teeth_min || n > LIMITS.teeth_max) {
+        return `A teeth count is a whole number from ${LIMITS.teeth_min} to ${LIMITS.teeth_max}.`;
+      }
       return null;
     }
     if (kind === 'positive' && n <= 0) return 'Must be greater than 0.';
     if (kind === 'nonnegative' && n < 0) return 'Must be 0 or more.';
-    if (Math.abs(n) > 1e15) return 'At most 1e15.';
+    if (Math.abs(n) > LIMITS.parameter_max) return `At most ${PARAMETER_MAX_TEXT}.`;
     return null;
   };
 }

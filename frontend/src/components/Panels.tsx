@@ -4,7 +4,8 @@
 import { useStoreApi } from '@xyflow/react';
 import { useEffect, useLayoutEffect, useRef, useState, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
 import {
-  PALETTE_WIDTH,
+  paletteWidth as paletteWidthOf,
+  paletteWidthBounds,
   RAIL_WIDTH,
   sideWidth as sideWidthOf,
   sideWidthBounds,
@@ -59,13 +60,14 @@ export function AppShell({ children }: { children: ReactNode }) {
   const palette = useEditor((s) => s.panels.palette);
   const side = useEditor((s) => s.panels.side);
   const userSideWidth = useEditor((s) => s.panels.sideWidth);
+  const userPaletteWidth = useEditor((s) => s.panels.paletteWidth);
   const hasResults = useEditor(selectHasResults);
   const results = shownResultsView(
     useEditor((s) => s.panels.results),
     hasResults,
   );
   const { width } = useWindowSize();
-  const paletteWidth = palette ? PALETTE_WIDTH : RAIL_WIDTH;
+  const paletteWidth = palette ? paletteWidthOf({ paletteWidth: userPaletteWidth }, width) : RAIL_WIDTH;
   const sideWidth = side ? sideWidthOf({ sideWidth: userSideWidth }, width, paletteWidth) : RAIL_WIDTH;
 
   const ref = useRef<HTMLDivElement>(null);
@@ -180,15 +182,71 @@ export function useSplitter(
   return { onPointerDown };
 }
 
+/**
+ * A splitter (role separator): drag it, or focus it and use the keys (splitterKey: the arrow
+ * `grow` enlarges the panel, Page Up/Down, Home, End); double-click gives back the default size.
+ */
+export function Splitter({
+  label,
+  controls,
+  orientation,
+  className = '',
+  size,
+  bounds,
+  grow,
+  onSize,
+  onPointerDown,
+  onReset,
+  what,
+}: {
+  label: string;
+  controls: string;
+  orientation: 'horizontal' | 'vertical';
+  className?: string;
+  size: number;
+  bounds: { min: number; max: number };
+  grow: 'ArrowUp' | 'ArrowDown' | 'ArrowLeft' | 'ArrowRight';
+  onSize: (size: number) => void;
+  onPointerDown: (e: PointerEvent<HTMLElement>) => void;
+  onReset: () => void;
+  /** "height" or "width", for the tooltip */
+  what: string;
+}) {
+  const onKeyDown = (e: KeyboardEvent<HTMLElement>) => {
+    const next = splitterKey(e.key, size, bounds, grow);
+    if (next === null) return;
+    e.preventDefault();
+    onSize(next);
+  };
+  return (
+    <div
+      className={`gs-splitter${orientation === 'vertical' ? ' gs-splitter--vertical' : ''}${className ? ` ${className}` : ''}`}
+      role="separator"
+      aria-orientation={orientation}
+      aria-label={label}
+      aria-controls={controls}
+      aria-valuenow={size}
+      aria-valuemin={bounds.min}
+      aria-valuemax={bounds.max}
+      tabIndex={0}
+      onPointerDown={onPointerDown}
+      onKeyDown={onKeyDown}
+      onDoubleClick={onReset}
+      title={`Drag, or arrow keys, to resize; double-click for the default ${what}`}
+    />
+  );
+}
+
 /** The side panel (inspector, problems, state priority): collapses to a rail, resizes at its left edge. */
 export function SidePanel({ children }: { children: ReactNode }) {
   const open = useEditor((s) => s.panels.side);
   const palette = useEditor((s) => s.panels.palette);
   const userWidth = useEditor((s) => s.panels.sideWidth);
+  const userPaletteWidth = useEditor((s) => s.panels.paletteWidth);
   const togglePanel = useEditor((s) => s.togglePanel);
   const setPanels = useEditor((s) => s.setPanels);
   const { width: windowWidth } = useWindowSize();
-  const paletteWidth = palette ? PALETTE_WIDTH : RAIL_WIDTH;
+  const paletteWidth = palette ? paletteWidthOf({ paletteWidth: userPaletteWidth }, windowWidth) : RAIL_WIDTH;
   const bounds = sideWidthBounds(windowWidth, paletteWidth);
   const width = sideWidthOf({ sideWidth: userWidth }, windowWidth, paletteWidth);
   const setWidth = (w: number) => {
@@ -196,31 +254,23 @@ export function SidePanel({ children }: { children: ReactNode }) {
   };
   // the splitter is on the panel's left edge: dragging left widens it
   const drag = useSplitter(width, setWidth, (start, dx) => start - dx);
-  const onKeyDown = (e: KeyboardEvent<HTMLElement>) => {
-    const next = splitterKey(e.key, width, bounds, 'ArrowLeft');
-    if (next === null) return;
-    e.preventDefault();
-    setWidth(next);
-  };
   return (
     <aside className={`gs-side${open ? '' : ' gs-side--collapsed'}`} aria-label="Details">
       {open ? (
-        <div
-          className="gs-splitter gs-splitter--vertical"
-          role="separator"
-          aria-orientation="vertical"
-          aria-label="Resize the details panel"
-          aria-controls="gs-side-body"
-          aria-valuenow={width}
-          aria-valuemin={bounds.min}
-          aria-valuemax={bounds.max}
-          tabIndex={0}
+        // on the panel's left edge: dragging left, or ArrowLeft, widens it
+        <Splitter
+          label="Resize the details panel"
+          controls="gs-side-body"
+          orientation="vertical"
+          size={width}
+          bounds={bounds}
+          grow="ArrowLeft"
+          onSize={setWidth}
           onPointerDown={drag.onPointerDown}
-          onKeyDown={onKeyDown}
-          onDoubleClick={() => {
+          onReset={() => {
             setPanels({ sideWidth: null });
           }}
-          title="Drag, or arrow keys, to resize; double-click for the default width"
+          what="width"
         />
       ) : null}
       <div className="gs-rail gs-rail--side">
@@ -243,5 +293,41 @@ export function SidePanel({ children }: { children: ReactNode }) {
         {children}
       </div>
     </aside>
+  );
+}
+
+/**
+ * The palette's splitter, at the canvas' left edge (the palette itself scrolls): dragging right
+ * widens the palette. Shown while the palette is open.
+ */
+export function PaletteSplitter() {
+  const open = useEditor((s) => s.panels.palette);
+  const userWidth = useEditor((s) => s.panels.paletteWidth);
+  const setPanels = useEditor((s) => s.setPanels);
+  const { width: windowWidth } = useWindowSize();
+  const bounds = paletteWidthBounds(windowWidth);
+  const width = paletteWidthOf({ paletteWidth: userWidth }, windowWidth);
+  const setWidth = (w: number) => {
+    setPanels({ paletteWidth: Math.round(Math.min(Math.max(w, bounds.min), bounds.max)) });
+  };
+  const drag = useSplitter(width, setWidth, (start, dx) => start + dx);
+  if (!open) return null;
+  // on the palette's right edge: dragging right, or ArrowRight, widens it
+  return (
+    <Splitter
+      label="Resize the component palette"
+      controls="gs-palette-body"
+      orientation="vertical"
+      className="gs-splitter--palette"
+      size={width}
+      bounds={bounds}
+      grow="ArrowRight"
+      onSize={setWidth}
+      onPointerDown={drag.onPointerDown}
+      onReset={() => {
+        setPanels({ paletteWidth: null });
+      }}
+      what="width"
+    />
   );
 }

@@ -2,16 +2,18 @@ import { useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEve
 import { modelKey } from '../model/document';
 import { displayNumber, matrixNameLatex, toJson, toLatex, toNumpy, vectorLatex } from '../model/format';
 import { referencedDefinitions, sizeHint } from '../model/latex';
+import { cooNumpy, denseNumeric, isSparseSymbolic, sparseJson, usesSparseView } from '../model/sparse';
 import { decimalLatex, decimalsByDefault, parameterSummary, SHORT_DIGITS } from '../model/symbolic';
 import type { Definition, DraftDocument, MatrixName, MatrixOut, ModelResponse, StateOut } from '../model/types';
 import { TOO_MUCH_SYMBOLIC, type Display, type ResultsTab } from '../store/editor';
 import { useEditor } from '../store/hooks';
 import { preloadTex } from '../tex/render';
-import { clampResultsHeight, resultsHeight as resultsHeightOf, resultsHeightBounds, splitterKey } from '../model/view';
+import { clampResultsHeight, resultsHeight as resultsHeightOf, resultsHeightBounds } from '../model/view';
 import { CopyButton, useCopy } from './actions';
 import { Definitions } from './Definitions';
-import { fitSoon, selectHasResults, shownResultsView, useSplitter, useWindowSize } from './Panels';
+import { fitSoon, selectHasResults, shownResultsView, Splitter, useSplitter, useWindowSize } from './Panels';
 import { ColumnHead, SymbolicMatrix } from './MatrixView';
+import { SparseMatrix, SparseSymbolic, useNonzeros } from './SparseMatrix';
 import { DiagnosticList } from './ProblemsPanel';
 import { Tex, usePendingTypeset } from './Tex';
 import { TexDisplayContext } from './texDisplay';
@@ -40,7 +42,7 @@ const DESCRIPTION: Record<MatrixName, string> = {
 };
 
 function NumericTable({ name, matrix }: { name: string; matrix: MatrixOut }) {
-  const numeric = matrix.numeric;
+  const numeric = denseNumeric(matrix);
   if (!numeric) return null;
   return (
     <div className="gs-matrix__scroll">
@@ -76,7 +78,11 @@ function MatrixCard({
 }) {
   const { copied, copy } = useCopy();
   const empty = matrix.rows.length === 0 || matrix.cols.length === 0;
-  const numpy = toNumpy(matrix);
+  // a large matrix (sent sparse, or too large for a table) is shown and copied as its nonzeros
+  const sparseView = !empty && usesSparseView(matrix);
+  const nonzeros = useNonzeros(matrix);
+  const sparseCopy = (sparseView || isSparseSymbolic(matrix.symbolic)) && nonzeros !== null;
+  const numpy = sparseCopy ? cooNumpy(nonzeros) : toNumpy(matrix);
   const latex = toLatex(matrix, display);
   let body;
   if (empty) {
@@ -85,6 +91,8 @@ function MatrixCard({
         Empty ({matrix.rows.length} × {matrix.cols.length}).
       </p>
     );
+  } else if (display === 'symbolic' && isSparseSymbolic(matrix.symbolic)) {
+    body = <SparseSymbolic name={name} matrix={matrix} />;
   } else if (display === 'symbolic') {
     body = matrix.latex ? (
       <SymbolicMatrix name={name} matrix={matrix} docName={docName} />
@@ -92,7 +100,9 @@ function MatrixCard({
       <p className="gs-hint">No symbolic form: the model was computed without symbolic matrices.</p>
     );
   } else {
-    body = matrix.numeric ? (
+    body = nonzeros && sparseView ? (
+      <SparseMatrix name={name} matrix={matrix} list={nonzeros} />
+    ) : matrix.numeric ? (
       <NumericTable name={name} matrix={matrix} />
     ) : (
       <p className="gs-hint">No numbers: some symbols have no value (see the warnings above).</p>
@@ -115,12 +125,22 @@ function MatrixCard({
             disabled={latex === null}
             title={latex !== null && latex.length > 20_000 ? `${sizeHint(latex.length)} of LaTeX` : undefined}
           />
-          <CopyButton kind="JSON" onCopy={() => copy('JSON', toJson(matrix))} />
+          <CopyButton
+            kind="JSON"
+            onCopy={() => copy('JSON', sparseCopy ? sparseJson(matrix, nonzeros) : toJson(matrix))}
+            title={sparseCopy ? 'The sparse form: {"shape", "entries": [[i, j, value], ...]}' : undefined}
+          />
           <CopyButton
             kind="NumPy"
             onCopy={() => copy('NumPy', numpy)}
             disabled={numpy === null}
-            title={numpy === null ? 'No numeric values' : 'np.array([...]) text'}
+            title={
+              numpy === null
+                ? 'No numeric values'
+                : sparseCopy
+                  ? 'scipy.sparse.coo_array((data, (rows, cols)), shape=...) text'
+                  : 'np.array([...]) text'
+            }
           />
         </span>
         <span className="gs-matrix__copied" role="status" aria-live="polite">
@@ -435,27 +455,19 @@ export function ResultsPanel() {
       onKeyDown={onSectionKeyDown}
     >
       {sized && view === 'docked' ? (
-        <div
-          className="gs-splitter"
-          role="separator"
-          aria-orientation="horizontal"
-          aria-label="Resize results panel"
-          aria-controls="gs-results-body"
-          aria-valuenow={height}
-          aria-valuemin={bounds.min}
-          aria-valuemax={bounds.max}
-          tabIndex={0}
-          title="Drag, or arrow keys, to resize; double-click for the default height"
+        <Splitter
+          label="Resize results panel"
+          controls="gs-results-body"
+          orientation="horizontal"
+          size={height}
+          bounds={bounds}
+          grow="ArrowUp"
+          onSize={setHeight}
           onPointerDown={drag.onPointerDown}
-          onDoubleClick={() => {
+          onReset={() => {
             setPanels({ resultsHeight: null });
           }}
-          onKeyDown={(e) => {
-            const next = splitterKey(e.key, height, resultsHeightBounds(measureRoom()), 'ArrowUp');
-            if (next === null) return;
-            e.preventDefault();
-            setHeight(next);
-          }}
+          what="height"
         />
       ) : null}
       <header className="gs-results__bar">

@@ -5,7 +5,11 @@ import {
   createComponent,
   disconnectFrom,
   freeSpot,
+  ID_PATTERN,
+  LIMITS,
+  MODEL_NEUTRAL,
   newId,
+  PALETTE_ORDER,
   paramSlots,
   portSlots,
   renameReferences,
@@ -14,6 +18,8 @@ import {
   setPlanetCount,
   setPort,
   suggestSymbol,
+  SYMBOL_PATTERN,
+  TABLE,
   toggleSymbolic,
 } from './components';
 import type { DraftComponent } from './types';
@@ -43,6 +49,41 @@ describe('palette definitions', () => {
       ports: { sun: null, ring: null, carrier: null },
       teeth_planets: [24],
     });
+  });
+
+  it('reads names, defaults and limits from the generated component table', () => {
+    expect(COMPONENT_DEFS.spur_gear.name).toBe('Spur gear');
+    expect(COMPONENT_DEFS.planetary_gear.name).toBe('Planetary gear set');
+    expect(PALETTE_ORDER).toEqual(Object.keys(TABLE));
+    expect(COMPONENT_DEFS.flexible_shaft.params.map((p) => [p.key, p.unit, p.kind, p.defaultValue])).toEqual([
+      ['stiffness', 'N m/rad', 'positive', 1000],
+      ['damping', 'N m s/rad', 'nonnegative', 0],
+    ]);
+    expect(COMPONENT_TYPES.filter((t) => COMPONENT_DEFS[t].isState)).toEqual(['rigid_shaft', 'flexible_shaft']);
+    expect(createComponent('spur_gear', 'g')).toEqual({
+      id: 'g',
+      type: 'spur_gear',
+      ports: {},
+      teeth_primary: 20,
+      teeth_secondary: 40,
+    });
+    expect(createComponent('planetary_gear', 'p')).toEqual({
+      id: 'p',
+      type: 'planetary_gear',
+      ports: { sun: null, ring: null, carrier: null },
+      teeth_sun: 30,
+      teeth_ring: 78,
+      teeth_planets: [24],
+    });
+    expect(paramSlots(createComponent('planetary_gear', 'p')).map((s) => [s.path, s.label, s.symbolHint])).toEqual([
+      ['teeth_sun', 'Teeth sun', 'z_S'],
+      ['teeth_ring', 'Teeth ring', 'z_R'],
+      ['teeth_planets.0', 'Teeth planet 1', 'z_P1'],
+    ]);
+    expect([LIMITS.id_max_length, LIMITS.parameter_max, LIMITS.teeth_min, LIMITS.teeth_max]).toEqual([64, 1e15, 1, 100000]);
+    expect(ID_PATTERN.test('w1.a-b_c') && !ID_PATTERN.test('1w') && !ID_PATTERN.test('a b')).toBe(true);
+    expect(SYMBOL_PATTERN.test('J_1') && !SYMBOL_PATTERN.test('_J')).toBe(true);
+    expect(MODEL_NEUTRAL).toEqual({ document: ['name', 'description', 'layout'], component: ['label'] });
   });
 
   it('gives the ports of each type', () => {

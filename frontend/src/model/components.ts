@@ -1,5 +1,10 @@
 // Palette definitions: every component type with its ports, parameters and defaults, plus
-// the helpers that read and write ports and parameters of a (draft) component.
+// the helpers that read and write ports and parameters of a (draft) component. The facts
+// (types, names, groups, ports and the shaft kind each takes, parameters, units, defaults,
+// limits) come from the schema through the generated component table
+// (components.generated.ts, `npm run gen:types`); what is the editor's own (the planetary set's
+// ports by member, the order ports are drawn in, planet handles) is written here.
+import { COMPONENT_TABLE } from './components.generated';
 import type { ComponentType, DraftComponent, Parameter } from './types';
 
 export type Category = 'shaft' | 'connector' | 'input' | 'sensor';
@@ -7,6 +12,60 @@ export type Category = 'shaft' | 'connector' | 'input' | 'sensor';
 export type Accepts = 'rigid_shaft' | 'flexible_shaft';
 export type Side = 'left' | 'right' | 'top' | 'bottom';
 export type ParamKind = 'nonnegative' | 'positive' | 'teeth';
+
+/** One port of a type in the component table. */
+export interface TablePort {
+  name: string;
+  label: string;
+  target: Accepts;
+  side: Side;
+  short: string;
+  required: boolean;
+  /** May be absent or null (not connected), e.g. a planetary set's members. */
+  nullable: boolean;
+  /** A list of ports (a planetary set's planets). */
+  many: boolean;
+}
+
+/** One parameter of a type in the component table. */
+export interface TableParameter {
+  name: string;
+  display_name: string;
+  kind: ParamKind;
+  unit: string;
+  /** The value of a new component (of each entry, for a list). */
+  default: number;
+  symbol_hint: string;
+  required: boolean;
+  many: boolean;
+  /** Required when this port is connected (a planetary set's teeth_sun, teeth_ring). */
+  required_with_port: string | null;
+}
+
+/** One component type of the component table. */
+export interface TableComponent {
+  type: ComponentType;
+  name: string;
+  group: Category;
+  summary: string;
+  id_prefix: string;
+  state: boolean;
+  fields: readonly string[];
+  model_neutral: readonly string[];
+  ports: readonly TablePort[];
+  parameters: readonly TableParameter[];
+  field_defaults: Readonly<Record<string, unknown>>;
+}
+
+/** The component table, by type (generated from the schema). */
+export const TABLE: Readonly<Record<ComponentType, TableComponent>> = COMPONENT_TABLE.components;
+
+/** The schema's limits of ids, symbols, texts and numbers. */
+export const LIMITS = COMPONENT_TABLE.limits;
+
+/** What does not change the model: top-level fields and component fields (see modelKey). */
+export const MODEL_NEUTRAL: { document: readonly string[]; component: readonly string[] } =
+  COMPONENT_TABLE.model_neutral;
 
 export interface PortDef {
   /** Key in `ports` (also the xyflow handle id). */
@@ -42,147 +101,42 @@ export interface ComponentDef {
   isState: boolean;
 }
 
-const shaftPort = (key: string, label: string, short: string, side: Side): PortDef => ({
-  key,
-  label,
-  short,
-  accepts: 'rigid_shaft',
-  side,
-});
+function portDef(port: TablePort): PortDef {
+  return { key: port.name, label: port.label, short: port.short, accepts: port.target, side: port.side };
+}
 
-export const COMPONENT_DEFS: Record<ComponentType, ComponentDef> = {
-  rigid_shaft: {
-    type: 'rigid_shaft',
-    name: 'Rigid shaft',
-    category: 'shaft',
-    idPrefix: 'shaft',
-    description:
-      'A rigid shaft with inertia J and damping d to ground. Its speed ω is a state; every other component connects to rigid shafts.',
-    ports: [],
-    params: [
-      { key: 'inertia', label: 'Inertia', unit: 'kg m²', symbolHint: 'J', kind: 'nonnegative', defaultValue: 1 },
-      { key: 'damping', label: 'Damping', unit: 'N m s/rad', symbolHint: 'd', kind: 'nonnegative', defaultValue: 0 },
-    ],
-    isState: true,
-  },
-  flexible_shaft: {
-    type: 'flexible_shaft',
-    name: 'Flexible shaft',
-    category: 'shaft',
-    idPrefix: 'flex',
-    description:
-      'A massless spring-damper (stiffness k, damping d) between two rigid shafts at its ends a and b. Its torsion Δφ is a state; a torsion sensor can measure it.',
-    ports: [shaftPort('a', 'a', 'a', 'left'), shaftPort('b', 'b', 'b', 'right')],
-    params: [
-      { key: 'stiffness', label: 'Stiffness', unit: 'N m/rad', symbolHint: 'k', kind: 'positive', defaultValue: 1000 },
-      { key: 'damping', label: 'Damping', unit: 'N m s/rad', symbolHint: 'd', kind: 'nonnegative', defaultValue: 0 },
-    ],
-    isState: true,
-  },
-  ground: {
-    type: 'ground',
-    name: 'Ground',
-    category: 'connector',
-    idPrefix: 'ground',
-    description: 'Holds a rigid shaft at rest (ω = 0), e.g. a transmission housing.',
-    ports: [shaftPort('shaft', 'shaft', '', 'top')],
-    params: [],
-    isState: false,
-  },
-  spur_gear: {
-    type: 'spur_gear',
-    name: 'Spur gear',
-    category: 'connector',
-    idPrefix: 'gear',
-    description:
-      'Two meshing gear wheels on two rigid shafts (primary, secondary): they turn in opposite directions, at the ratio of their teeth counts.',
-    ports: [shaftPort('primary', 'primary', 'prim', 'left'), shaftPort('secondary', 'secondary', 'sec', 'right')],
-    params: [
-      {
-        key: 'teeth_primary',
-        label: 'Teeth primary',
-        unit: 'teeth',
-        symbolHint: 'z_p',
-        kind: 'teeth',
-        defaultValue: 20,
-      },
-      {
-        key: 'teeth_secondary',
-        label: 'Teeth secondary',
-        unit: 'teeth',
-        symbolHint: 'z_s',
-        kind: 'teeth',
-        defaultValue: 40,
-      },
-    ],
-    isState: false,
-  },
-  planetary_gear: {
-    type: 'planetary_gear',
-    name: 'Planetary gear set',
-    category: 'connector',
-    idPrefix: 'planetary',
-    description:
-      'Sun, ring, carrier and one or more planet sets. Connect any member to a rigid shaft; members can be left out (e.g. a Ravigneaux half without a ring).',
-    ports: [],
-    params: [],
-    isState: false,
-  },
-  clutch: {
-    type: 'clutch',
-    name: 'Clutch',
-    category: 'connector',
-    idPrefix: 'clutch',
-    description:
-      'A friction element between two rigid shafts (a, b): engaged (they turn together) or slipping (its torque becomes an input). A brake is a clutch to a grounded shaft.',
-    ports: [shaftPort('a', 'a', 'a', 'left'), shaftPort('b', 'b', 'b', 'right')],
-    params: [],
-    isState: false,
-  },
-  torque_input: {
-    type: 'torque_input',
-    name: 'Torque input',
-    category: 'input',
-    idPrefix: 'torque',
-    description: 'An external torque (engine, load, brake) acting on one rigid shaft: an input u of the model.',
-    ports: [shaftPort('shaft', 'shaft', '', 'right')],
-    params: [],
-    isState: false,
-  },
-  speed_sensor: {
-    type: 'speed_sensor',
-    name: 'Speed sensor',
-    category: 'sensor',
-    idPrefix: 'speed',
-    description: 'Measures the speed n of one rigid shaft: an output y of the model.',
-    ports: [shaftPort('shaft', 'shaft', '', 'top')],
-    params: [],
-    isState: false,
-  },
-  torsion_sensor: {
-    type: 'torsion_sensor',
-    name: 'Torsion sensor',
-    category: 'sensor',
-    idPrefix: 'torsion',
-    description: 'Measures the torsion Δφ of one flexible shaft (not a rigid shaft): an output y of the model.',
-    ports: [{ key: 'flexible_shaft', label: 'flexible shaft', short: '', accepts: 'flexible_shaft', side: 'top' }],
-    params: [],
-    isState: false,
-  },
-};
+function paramDef(param: TableParameter): ParamDef {
+  return {
+    key: param.name,
+    label: param.display_name,
+    unit: param.unit,
+    symbolHint: param.symbol_hint,
+    kind: param.kind,
+    defaultValue: param.default,
+  };
+}
 
-/** Palette order. */
-export const PALETTE_ORDER: ComponentType[] = [
-  'rigid_shaft',
-  'flexible_shaft',
-  'ground',
-  'spur_gear',
-  'planetary_gear',
-  'clutch',
-  'torque_input',
-  'speed_sensor',
-  'torsion_sensor',
-];
+function componentDef(entry: TableComponent): ComponentDef {
+  return {
+    type: entry.type,
+    name: entry.name,
+    category: entry.group,
+    idPrefix: entry.id_prefix,
+    description: entry.summary,
+    // the ports every component of the type has, and its parameters that are single and required
+    ports: entry.ports.filter((p) => p.required && !p.many).map(portDef),
+    params: entry.parameters.filter((p) => p.required && !p.many).map(paramDef),
+    isState: entry.state,
+  };
+}
+
+/** Palette order: the schema's order of the component types. */
+export const PALETTE_ORDER = Object.keys(TABLE) as ComponentType[];
+
+export const COMPONENT_DEFS = Object.fromEntries(PALETTE_ORDER.map((t) => [t, componentDef(TABLE[t])])) as Record<
+  ComponentType,
+  ComponentDef
+>;
 
 export const COMPONENT_TYPES: readonly ComponentType[] = PALETTE_ORDER;
 
@@ -196,8 +150,8 @@ export function isShaftType(type: ComponentType): type is 'rigid_shaft' | 'flexi
 
 // ---- new components and ids ----------------------------------------------------------------
 
-export const ID_PATTERN = /^[A-Za-z_][A-Za-z0-9_.-]*$/;
-export const SYMBOL_PATTERN = /^[A-Za-z][A-Za-z0-9_]*$/;
+export const ID_PATTERN = new RegExp(LIMITS.id_pattern);
+export const SYMBOL_PATTERN = new RegExp(LIMITS.symbol_pattern);
 
 /** The first free id `prefix1`, `prefix2`, ... for a new component of this type. */
 export function newId(type: ComponentType, existing: Iterable<string>): string {
@@ -209,35 +163,25 @@ export function newId(type: ComponentType, existing: Iterable<string>): string {
   }
 }
 
-/** A new component of this type with default parameters and no connections. */
+/**
+ * A new component of this type with default parameters and no connections, its fields in the
+ * schema's order: `ports` empty but for the members that may stay unconnected (declared as
+ * null), every parameter with a default (a list with one entry), other fields at their default.
+ */
 export function createComponent(type: ComponentType, id: string): DraftComponent {
-  switch (type) {
-    case 'rigid_shaft':
-      return { id, type, inertia: 1, damping: 0 };
-    case 'flexible_shaft':
-      return { id, type, ports: {}, stiffness: 1000, damping: 0 };
-    case 'ground':
-      return { id, type, ports: {} };
-    case 'spur_gear':
-      return { id, type, ports: {}, teeth_primary: 20, teeth_secondary: 40 };
-    case 'planetary_gear':
-      return {
-        id,
-        type,
-        ports: { sun: null, ring: null, carrier: null },
-        teeth_sun: 30,
-        teeth_ring: 78,
-        teeth_planets: [24],
-      };
-    case 'clutch':
-      return { id, type, ports: {}, engaged: true };
-    case 'torque_input':
-      return { id, type, ports: {} };
-    case 'speed_sensor':
-      return { id, type, ports: {} };
-    case 'torsion_sensor':
-      return { id, type, ports: {} };
+  const entry = TABLE[type];
+  const out: Record<string, unknown> = { id, type };
+  for (const field of entry.fields) {
+    const param = entry.parameters.find((p) => p.name === field);
+    if (field === 'ports') {
+      out.ports = Object.fromEntries(entry.ports.filter((p) => p.nullable && !p.many).map((p) => [p.name, null]));
+    } else if (param) {
+      out[field] = param.many ? [param.default] : param.default;
+    } else if (field in entry.field_defaults) {
+      out[field] = entry.field_defaults[field];
+    }
   }
+  return out as DraftComponent;
 }
 
 // ---- ports ---------------------------------------------------------------------------------
@@ -252,11 +196,17 @@ export interface PortSlot extends PortDef {
 export const PLANETARY_MEMBERS = ['sun', 'ring', 'carrier'] as const;
 export type PlanetaryMember = (typeof PLANETARY_MEMBERS)[number];
 
-const PLANETARY_PORTS: Record<PlanetaryMember, PortDef> = {
-  carrier: shaftPort('carrier', 'carrier', 'C', 'left'),
-  ring: shaftPort('ring', 'ring', 'R', 'right'),
-  sun: shaftPort('sun', 'sun', 'S', 'right'),
-};
+function planetaryPort(name: string): TablePort {
+  const port = TABLE.planetary_gear.ports.find((p) => p.name === name);
+  if (!port) throw new Error(`the component table has no planetary port ${name}`);
+  return port;
+}
+
+const PLANETARY_PORTS = Object.fromEntries(PLANETARY_MEMBERS.map((m) => [m, portDef(planetaryPort(m))])) as Record<
+  PlanetaryMember,
+  PortDef
+>;
+const PLANET_PORT = planetaryPort('planets');
 
 export function planetHandleId(index: number): string {
   return `planet-${index + 1}`;
@@ -287,9 +237,9 @@ export function portSlots(component: DraftComponent): PortSlot[] {
         slots.push({
           key: planetHandleId(i),
           label: `planet ${i + 1}`,
-          short: `P${i + 1}`,
-          accepts: 'rigid_shaft',
-          side: 'bottom',
+          short: `${PLANET_PORT.short}${i + 1}`,
+          accepts: PLANET_PORT.target,
+          side: PLANET_PORT.side,
           value: asPortValue(v),
           planetIndex: i,
         });
@@ -426,42 +376,24 @@ export function paramSlots(component: DraftComponent): ParamSlot[] {
   const record = component as unknown as Record<string, unknown>;
   if (component.type === 'planetary_gear') {
     const slots: ParamSlot[] = [];
-    if (hasMember(component, 'sun') || 'teeth_sun' in record) {
-      slots.push({
-        key: 'teeth_sun',
-        path: 'teeth_sun',
-        label: 'Teeth sun',
-        unit: 'teeth',
-        symbolHint: 'z_S',
-        kind: 'teeth',
-        defaultValue: 30,
-        value: readParam(record.teeth_sun),
-      });
+    for (const param of TABLE.planetary_gear.parameters) {
+      if (param.many) {
+        component.teeth_planets.forEach((p, i) => {
+          slots.push({
+            ...paramDef(param),
+            label: `${param.display_name} ${i + 1}`,
+            symbolHint: `${param.symbol_hint}${i + 1}`,
+            path: `${param.name}.${i}`,
+            value: readParam(p),
+          });
+        });
+      } else if (
+        (param.required_with_port !== null && hasMember(component, param.required_with_port as PlanetaryMember)) ||
+        param.name in record
+      ) {
+        slots.push({ ...paramDef(param), path: param.name, value: readParam(record[param.name]) });
+      }
     }
-    if (hasMember(component, 'ring') || 'teeth_ring' in record) {
-      slots.push({
-        key: 'teeth_ring',
-        path: 'teeth_ring',
-        label: 'Teeth ring',
-        unit: 'teeth',
-        symbolHint: 'z_R',
-        kind: 'teeth',
-        defaultValue: 78,
-        value: readParam(record.teeth_ring),
-      });
-    }
-    component.teeth_planets.forEach((p, i) => {
-      slots.push({
-        key: 'teeth_planets',
-        path: `teeth_planets.${i}`,
-        label: `Teeth planet ${i + 1}`,
-        unit: 'teeth',
-        symbolHint: `z_P${i + 1}`,
-        kind: 'teeth',
-        defaultValue: 24,
-        value: readParam(p),
-      });
-    });
     return slots;
   }
   return COMPONENT_DEFS[component.type].params.map((def) => ({

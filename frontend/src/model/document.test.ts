@@ -208,7 +208,22 @@ describe('modelKey', () => {
     other.layout = {};
     other.components = other.components.map((c) => ({ ...c, label: 'x' }));
     expect(modelKey(other)).toBe(modelKey(doc));
+    other.description = 'other';
+    expect(modelKey(other)).toBe(modelKey(doc));
     other.state_priority = ['w2'];
     expect(modelKey(other)).not.toBe(modelKey(doc));
+  });
+
+  it('is the document without the model-neutral fields, an absent state_priority as an empty one', () => {
+    const doc = example('simple_planetary');
+    const withoutPriority = structuredClone(doc);
+    delete withoutPriority.state_priority;
+    expect(modelKey(withoutPriority)).toBe(modelKey({ ...withoutPriority, state_priority: [] }));
+    const unlabelled = doc.components.map((c) => {
+      const copy: Record<string, unknown> = { ...c };
+      delete copy.label;
+      return copy;
+    });
+    expect(JSON.parse(modelKey(doc))).toEqual({ components: unlabelled, state_priority: doc.state_priority ?? [] });
   });
 });

@@ -6,7 +6,7 @@
 // gives back the same document, key order included, for any document that passes
 // parseDocument (components without a layout entry get a position, written only once moved).
 import type { Edge, Node } from '@xyflow/react';
-import { COMPONENT_DEFS, ID_PATTERN, isComponentType, portSlots, type Accepts } from './components';
+import { COMPONENT_DEFS, ID_PATTERN, isComponentType, MODEL_NEUTRAL, portSlots, type Accepts } from './components';
 import { migrate, SCHEMA_VERSION } from './migrate';
 import type { ComponentType, DraftComponent, DraftDocument, LayoutEntry } from './types';
 
@@ -158,16 +158,19 @@ export function edgesFromNodes(nodes: readonly GearNode[], selected: ReadonlySet
 }
 
 /**
- * The document without what does not change the model (layout, labels, name, description):
- * equal keys mean equal validation and model results.
+ * The document without what does not change the model (layout, labels, name, description: the
+ * fields the schema marks x-gearspace-model-neutral, MODEL_NEUTRAL; the engine's cache key drops
+ * the same): equal keys mean equal validation and model results. An absent state_priority is
+ * the same as an empty one.
  */
 export function modelKey(doc: DraftDocument): string {
-  const components = doc.components.map((c) => {
-    const rest: Record<string, unknown> = { ...c };
-    delete rest.label;
-    return rest;
-  });
-  return JSON.stringify({ components, state_priority: doc.state_priority ?? [] });
+  const components = doc.components.map((c) => omit(c, MODEL_NEUTRAL.component));
+  const rest = omit(doc, [...MODEL_NEUTRAL.document, 'schema_version', 'components', 'state_priority']);
+  return JSON.stringify({ ...rest, components, state_priority: doc.state_priority ?? [] });
+}
+
+function omit(record: object, keys: readonly string[]): Record<string, unknown> {
+  return Object.fromEntries(Object.entries(record).filter(([k]) => !keys.includes(k)));
 }
 
 // ---- opening a file ------------------------------------------------------------------------

@@ -24,6 +24,7 @@ describe('file names', () => {
 
 describe('matrix downloads', () => {
   const B: MatrixOut = {
+    format: 'dense',
     rows: ['w1'],
     cols: ['T'],
     symbolic: [['1/J']],

@@ -45,7 +45,9 @@ export function matrixFileText(
     return tex === null ? null : `${tex}\n`;
   }
   const numpy = toNumpy(matrix);
-  return numpy === null ? null : `import numpy as np\n\n${name} = ${numpy}\n`;
+  if (numpy === null) return null;
+  const imports = numpy.startsWith('scipy.') ? 'import numpy as np\nimport scipy.sparse' : 'import numpy as np';
+  return `${imports}\n\n${name} = ${numpy}\n`;
 }
 
 export const MIME: Record<MatrixFileKind, string> = {

@@ -36,6 +36,7 @@ describe('pyFloat (Python repr of floats)', () => {
 });
 
 const B: MatrixOut = {
+  format: 'dense',
   rows: ['w1', 'w4'],
   cols: ['T_engine', 'T_wheel_L'],
   symbolic: [

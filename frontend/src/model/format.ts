@@ -32,10 +32,29 @@ export function pyFloat(x: number): string {
   return sign + text;
 }
 
-/** `np.array([[...], [...]])`, one row a line; missing numbers as np.nan; empty as np.zeros. */
+/**
+ * A sparse matrix as scipy text: `scipy.sparse.coo_array((data, (rows, cols)), shape=(r, c))`
+ * (missing numbers as np.nan).
+ */
+export function cooText(shape: readonly [number, number], entries: readonly (readonly [number, number, number | null])[]): string {
+  const data = entries.map((e) => (e[2] === null ? 'np.nan' : pyFloat(e[2]))).join(', ');
+  const rows = entries.map((e) => String(e[0])).join(', ');
+  const cols = entries.map((e) => String(e[1])).join(', ');
+  return (
+    `scipy.sparse.coo_array((np.array([${data}]),\n` +
+    `                        (np.array([${rows}]), np.array([${cols}]))),\n` +
+    `                       shape=(${String(shape[0])}, ${String(shape[1])}))`
+  );
+}
+
+/**
+ * `np.array([[...], [...]])`, one row a line; missing numbers as np.nan; empty as np.zeros; a
+ * sparse matrix (issue 9) as a scipy COO array (cooText).
+ */
 export function toNumpy(matrix: Pick<MatrixOut, 'rows' | 'cols' | 'numeric'>): string | null {
   const numeric = matrix.numeric;
   if (!numeric) return null;
+  if (!Array.isArray(numeric)) return cooText(numeric.shape, numeric.entries);
   const r = matrix.rows.length;
   const c = matrix.cols.length;
   if (r === 0 || c === 0) return `np.zeros((${r}, ${c}))`;
@@ -55,7 +74,8 @@ export function latexNumber(x: number | null): string {
 
 /** The numeric matrix as a LaTeX bmatrix. */
 export function numericLatex(matrix: Pick<MatrixOut, 'rows' | 'cols' | 'numeric'>): string | null {
-  if (!matrix.numeric) return null;
+  // a sparse (large) matrix has no useful LaTeX of its numbers
+  if (!matrix.numeric || !Array.isArray(matrix.numeric)) return null;
   const body = matrix.numeric.map((row) => row.map(latexNumber).join(' & ')).join(' \\\\ ');
   return `\\begin{bmatrix}${body}\\end{bmatrix}`;
 }
@@ -69,7 +89,14 @@ export function toLatex(matrix: MatrixOut, mode: 'symbolic' | 'numeric'): string
 /** What "Copy JSON" copies: the matrix as the service sent it. */
 export function toJson(matrix: MatrixOut): string {
   return JSON.stringify(
-    { rows: matrix.rows, cols: matrix.cols, symbolic: matrix.symbolic, latex: matrix.latex, numeric: matrix.numeric },
+    {
+      format: matrix.format,
+      rows: matrix.rows,
+      cols: matrix.cols,
+      symbolic: matrix.symbolic,
+      latex: matrix.latex,
+      numeric: matrix.numeric,
+    },
     null,
     2,
   );

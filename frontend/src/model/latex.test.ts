@@ -27,6 +27,7 @@ const m = (body: string) => `\\left[\\begin{matrix}${body}\\end{matrix}\\right]`
 /** A matrix as the service sends it, from entries. */
 function matrix(entries: string[][], symbolic?: string[][]): MatrixOut {
   return {
+    format: 'dense',
     rows: entries.map((_, i) => `r${String(i)}`),
     cols: (entries[0] ?? []).map((_, j) => `c${String(j)}`),
     symbolic: symbolic ?? entries,

@@ -3,6 +3,7 @@
 // at all, and when a matrix is too large to show usefully. KaTeX's HTML is about 90 times the
 // size of its LaTeX, and the browser takes about 0.5 ms per kB of it to insert and lay out, so
 // the limits below keep every piece of typesetting that reaches the page well under 200 ms.
+import { symbolicTexts } from './sparse';
 import type { Definition, MatrixOut } from './types';
 
 /** A matrix up to this much LaTeX (and no long entry) is typeset as one formula, as always. */
@@ -124,7 +125,7 @@ export function symbolicLayout(
   let longest = 0;
   const infos = entries.map((row, i) =>
     row.map((tex, j) => {
-      const info = entryInfo(tex, matrix.symbolic?.[i]?.[j] ?? null);
+      const info = entryInfo(tex, Array.isArray(matrix.symbolic) ? (matrix.symbolic[i]?.[j] ?? null) : null);
       longest = Math.max(longest, info.chars);
       return info;
     }),
@@ -363,14 +364,12 @@ export function referencedDefinitions<D extends Pick<Definition, 'name'>>(
   const pattern = new RegExp(`(?<![A-Za-z0-9_])(${defs.map((d) => d.name.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')).join('|')})(?![A-Za-z0-9_])`, 'g');
   let missing = defs.length;
   for (const m of matrices) {
-    for (const row of m?.symbolic ?? []) {
-      for (const text of row) {
-        for (const hit of text.matchAll(pattern)) {
-          const name = hit[1] ?? '';
-          if (wanted.get(name) === false) {
-            wanted.set(name, true);
-            if (--missing === 0) return defs.slice();
-          }
+    for (const text of symbolicTexts(m?.symbolic ?? null)) {
+      for (const hit of text.matchAll(pattern)) {
+        const name = hit[1] ?? '';
+        if (wanted.get(name) === false) {
+          wanted.set(name, true);
+          if (--missing === 0) return defs.slice();
         }
       }
     }

@@ -41,6 +41,20 @@ export type ValidateResponse = Api.ValidateResponse;
 export type StateOut = Api.StateOut;
 export type InputOut = Api.InputOut;
 export type OutputOut = Api.OutputOut;
+/** A matrix's numbers in full, row by row (null: no value). */
+export type DenseNumeric = (number | null)[][];
+/** A matrix's sympy texts in full, row by row. */
+export type DenseSymbolic = string[][];
+/** A large matrix's numbers as its nonzeros: `[i, j, value]` (0-based), the rest 0 (issue 9). */
+export type SparseNumeric = Api.SparseNumericOut;
+/** A large matrix's sympy texts as its nonzero entries: `[i, j, text]`, the rest "0". */
+export type SparseSymbolic = Api.SparseSymbolicOut;
+/** How a matrix is sent: in full, or as its nonzeros (`?format=auto|sparse|dense`). */
+export type MatrixFormat = Api.MatrixOut['format'];
+/**
+ * A result matrix, dense or sparse as its `format` says (the service sends matrices with more
+ * than 10,000 entries sparse by default); `rows`/`cols` are always the full label lists.
+ */
 export type MatrixOut = Api.MatrixOut;
 /**
  * A name used in the compact symbolic form, e.g. Delta_1: the determinant of the mass matrix M_q

@@ -8,6 +8,9 @@ import {
   MIN_CANVAS_HEIGHT,
   MIN_RESULTS_HEIGHT,
   MIN_SIDE_WIDTH,
+  PALETTE_WIDTH,
+  paletteWidth,
+  paletteWidthBounds,
   parseView,
   resultsHeight,
   resultsHeightBounds,
@@ -91,11 +94,38 @@ describe('splitter keys', () => {
     expect(splitterKey('ArrowRight', 300, side, 'ArrowLeft')).toBe(276);
     expect(splitterKey('ArrowUp', 300, side, 'ArrowLeft')).toBeNull();
   });
+  it('grows a panel on the left (the palette) with ArrowRight', () => {
+    const palette = { min: 150, max: 360 };
+    expect(splitterKey('ArrowRight', 184, palette, 'ArrowRight')).toBe(208);
+    expect(splitterKey('ArrowLeft', 184, palette, 'ArrowRight')).toBe(160);
+    expect(splitterKey('ArrowLeft', 160, palette, 'ArrowRight')).toBe(150);
+  });
+});
+
+describe('palette width', () => {
+  it('is 184 px by default, the user\'s within bounds, never squeezing the canvas', () => {
+    expect(paletteWidth({ paletteWidth: null }, 1600)).toBe(PALETTE_WIDTH);
+    expect(paletteWidth({ paletteWidth: 300 }, 1600)).toBe(300);
+    expect(paletteWidth({ paletteWidth: 9000 }, 1600)).toBe(360);
+    expect(paletteWidth({ paletteWidth: 10 }, 1600)).toBe(150);
+    // 1280 wide: 1280 - 260 (side) - 480 (canvas) = 540, so the maximum holds
+    expect(paletteWidthBounds(1280)).toEqual({ min: 150, max: 360 });
+    // 900 wide: only 160 px are left
+    expect(paletteWidthBounds(900)).toEqual({ min: 150, max: 160 });
+    expect(paletteWidth({ paletteWidth: 300 }, 900)).toBe(160);
+  });
 });
 
 describe('persisted view', () => {
   it('round-trips', () => {
-    const view: PanelsView = { palette: false, side: true, results: 'collapsed', resultsHeight: 222, sideWidth: 333 };
+    const view: PanelsView = {
+      palette: false,
+      side: true,
+      results: 'collapsed',
+      resultsHeight: 222,
+      sideWidth: 333,
+      paletteWidth: 250,
+    };
     expect(parseView(serializeView(view))).toEqual(view);
   });
 
@@ -118,6 +148,7 @@ describe('persisted view', () => {
       sideWidth: 640,
     });
     expect(parseView('{"resultsHeight":1e400}').resultsHeight).toBeNull();
+    expect(parseView('{"paletteWidth":20}').paletteWidth).toBe(150);
   });
 
   it('opens the full results view docked after a reload', () => {

@@ -17,6 +17,8 @@ export interface PanelsView {
   resultsHeight: number | null;
   /** Width of the side panel (px) as the user set it; null: by the window (defaultSideWidth). */
   sideWidth: number | null;
+  /** Width of the open palette (px) as the user set it; null: PALETTE_WIDTH. */
+  paletteWidth: number | null;
 }
 
 /** localStorage key of the persisted PanelsView. */
@@ -28,6 +30,7 @@ export const DEFAULT_VIEW: PanelsView = {
   results: 'docked',
   resultsHeight: null,
   sideWidth: null,
+  paletteWidth: null,
 };
 
 /** The canvas keeps at least this height when the results are docked (px). */
@@ -42,6 +45,8 @@ export const MIN_SIDE_WIDTH = 260;
 export const MAX_SIDE_WIDTH = 640;
 /** The palette's width when open, and the width of a collapsed panel's rail (px). */
 export const PALETTE_WIDTH = 184;
+export const MIN_PALETTE_WIDTH = 150;
+export const MAX_PALETTE_WIDTH = 360;
 export const RAIL_WIDTH = 36;
 
 const round = Math.round;
@@ -95,6 +100,22 @@ export function sideWidth(view: Pick<PanelsView, 'sideWidth'>, windowWidth: numb
   return clampSideWidth(view.sideWidth ?? defaultSideWidth(windowWidth), windowWidth, paletteWidth);
 }
 
+/**
+ * Bounds of the open palette's width in a window `windowWidth` wide: the canvas keeps
+ * MIN_CANVAS_WIDTH beside a side panel of its smallest width.
+ */
+export function paletteWidthBounds(windowWidth: number): { min: number; max: number } {
+  const room = windowWidth - MIN_SIDE_WIDTH - MIN_CANVAS_WIDTH;
+  return { min: MIN_PALETTE_WIDTH, max: round(Math.max(MIN_PALETTE_WIDTH, Math.min(MAX_PALETTE_WIDTH, room))) };
+}
+
+/** The open palette's width: the user's, or PALETTE_WIDTH, within the bounds of the window. */
+export function paletteWidth(view: Pick<PanelsView, 'paletteWidth'>, windowWidth: number): number {
+  const { min, max } = paletteWidthBounds(windowWidth);
+  const w = view.paletteWidth ?? PALETTE_WIDTH;
+  return round(Math.min(Math.max(Number.isFinite(w) ? w : min, min), max));
+}
+
 function size(value: unknown, lo: number, hi: number): number | null {
   if (typeof value !== 'number' || !Number.isFinite(value)) return null;
   return round(Math.min(Math.max(value, lo), hi));
@@ -122,6 +143,7 @@ export function parseView(text: string | null | undefined): PanelsView {
     results: results === 'full' ? 'docked' : results,
     resultsHeight: size(o.resultsHeight, MIN_RESULTS_HEIGHT, 4000),
     sideWidth: size(o.sideWidth, MIN_SIDE_WIDTH, MAX_SIDE_WIDTH),
+    paletteWidth: size(o.paletteWidth, MIN_PALETTE_WIDTH, MAX_PALETTE_WIDTH),
   };
 }
 
@@ -134,10 +156,11 @@ export function splitterKey(
   key: string,
   current: number,
   bounds: { min: number; max: number },
-  grow: 'ArrowUp' | 'ArrowLeft',
+  grow: 'ArrowUp' | 'ArrowDown' | 'ArrowLeft' | 'ArrowRight',
   step = 24,
 ): number | null {
-  const shrink = grow === 'ArrowUp' ? 'ArrowDown' : 'ArrowRight';
+  const OPPOSITE = { ArrowUp: 'ArrowDown', ArrowDown: 'ArrowUp', ArrowLeft: 'ArrowRight', ArrowRight: 'ArrowLeft' } as const;
+  const shrink = OPPOSITE[grow];
   let next: number;
   if (key === grow) next = current + step;
   else if (key === shrink) next = current - step;

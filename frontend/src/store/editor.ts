@@ -11,6 +11,7 @@ import {
   findSlot,
   freeSpot,
   ID_PATTERN,
+  LIMITS,
   newId,
   renameReferences,
   setPort,
@@ -799,7 +800,7 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
         if (!ID_PATTERN.test(newIdValue)) {
           return 'An id starts with a letter or "_", then letters, digits, "_", "." or "-".';
         }
-        if (newIdValue.length > 64) return 'An id has at most 64 characters.';
+        if (newIdValue.length > LIMITS.id_max_length) return `An id has at most ${LIMITS.id_max_length} characters.`;
         if (get().nodes.some((n) => n.id === newIdValue)) return `The id "${newIdValue}" is already used.`;
         const nodes = get().nodes.map((n) => {
           const c = renameReferences(n.data.component, oldId, newIdValue);

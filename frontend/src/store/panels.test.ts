@@ -18,13 +18,20 @@ describe('panels', () => {
     s().togglePanel('side');
     expect(s().panels.side).toBe(true);
     s().setResultsView('full');
-    s().setPanels({ resultsHeight: 250, sideWidth: 320 });
-    expect(s().panels).toEqual({ palette: false, side: true, results: 'full', resultsHeight: 250, sideWidth: 320 });
+    s().setPanels({ resultsHeight: 250, sideWidth: 320, paletteWidth: 240 });
+    expect(s().panels).toEqual({
+      palette: false,
+      side: true,
+      results: 'full',
+      resultsHeight: 250,
+      sideWidth: 320,
+      paletteWidth: 240,
+    });
     expect(JSON.parse(storage.data[VIEW_KEY] ?? 'null')).toEqual(s().panels);
   });
 
   it('are restored (the full view docked), broken text gives the defaults', () => {
-    const saved = { palette: false, side: false, results: 'full', resultsHeight: 200, sideWidth: null };
+    const saved = { palette: false, side: false, results: 'full', resultsHeight: 200, sideWidth: null, paletteWidth: 300 };
     const store = createEditorStore({ api: fakeApi(), storage: memoryStorage({ [VIEW_KEY]: JSON.stringify(saved) }) });
     expect(store.getState().panels).toEqual({ ...saved, results: 'docked' });
     const broken = createEditorStore({ api: fakeApi(), storage: memoryStorage({ [VIEW_KEY]: '{oops' }) });
