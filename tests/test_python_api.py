@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gearspace
+from gearspace.core.component_table import COMPONENTS
 from gearspace.core.parse import exact, is_number
 from tests.helpers import EXAMPLES, gear, shaft, torque
 from tests.strategies import topologies
@@ -168,11 +169,10 @@ def _numpy_doc(doc: dict[str, Any], kinds: list[str]) -> dict[str, Any]:
         return convert(raw)
 
     for c in out["components"]:
-        for key in ("inertia", "damping", "stiffness", "teeth_primary", "teeth_secondary", "teeth_sun", "teeth_ring"):
-            if key in c:
-                c[key] = parameter(c[key])
-        if "teeth_planets" in c:
-            c["teeth_planets"] = [parameter(p) for p in c["teeth_planets"]]
+        # the parameters of each type, from the one component table (generated from the schema)
+        for spec in COMPONENTS[c["type"]].parameters:
+            if spec.name in c:
+                c[spec.name] = [parameter(p) for p in c[spec.name]] if spec.many else parameter(c[spec.name])
     return out
 
 
