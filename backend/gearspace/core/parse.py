@@ -50,6 +50,8 @@ MAX_DESCRIPTION_LENGTH = LIMITS.description_max_length
 # Beyond these a number is a typo, and floats of the results would overflow.
 MAX_PARAMETER = LIMITS.parameter_max
 MAX_PARAMETER_EXACT = sympy.Integer(int(MAX_PARAMETER))
+# The numbers JSON gives: they compare exactly with the limits without sympy (see number()).
+PLAIN_NUMBERS = frozenset({int, float})
 MIN_TEETH = LIMITS.teeth_min
 MAX_TEETH = LIMITS.teeth_max
 MAX_DIAGNOSTICS = 200  # a broken 1 MiB document can have 100,000 problems; nobody reads past the first
@@ -204,49 +206,59 @@ class _Parser:
             )
             return None
         assert isinstance(raw, numbers.Real)
-        shown = show_number(raw)
         if not is_finite(raw):
             self.err(
-                Code.INVALID_PARAMETER, f"The {what} of '{cid}' must be a finite number, not {shown}.", [cid], path
-            )
-            return None
-        value = exact(raw)  # the checks compare exact values, whatever type the number came as
-        if kind == TEETH:
-            if value.q != 1 or value < MIN_TEETH:
-                self.err(
-                    Code.INVALID_TEETH_COUNT,
-                    f"The {what} of '{cid}' is {shown}: a number of teeth is a whole number of at least 1.",
-                    [cid],
-                    path,
-                )
-                return None
-            if value > MAX_TEETH:
-                self.err(
-                    Code.PARAMETER_TOO_LARGE, f"The {what} of '{cid}' ({shown}) is above {MAX_TEETH}.", [cid], path
-                )
-                return None
-            return value
-        if abs(value) > MAX_PARAMETER_EXACT:
-            self.err(
-                Code.PARAMETER_TOO_LARGE,
-                f"The {what} of '{cid}' ({shown}) is larger than {MAX_PARAMETER:g}; check its unit.",
+                Code.INVALID_PARAMETER,
+                f"The {what} of '{cid}' must be a finite number, not {show_number(raw)}.",
                 [cid],
                 path,
             )
             return None
-        if kind == POSITIVE and value <= 0:
+        value = exact(raw)  # the checks compare exact values, whatever type the number came as
+        # JSON's numbers (Python int and float) compare exactly with the integer limits as they
+        # are; sympy comparisons cost more than the rest of the parse of a large document
+        plain = raw.__class__ in PLAIN_NUMBERS
+        probe: Any = raw if plain else value
+        if kind == TEETH:
+            whole = raw.is_integer() if plain and isinstance(raw, float) else value.q == 1
+            if not whole or probe < MIN_TEETH:
+                self.err(
+                    Code.INVALID_TEETH_COUNT,
+                    f"The {what} of '{cid}' is {show_number(raw)}: a number of teeth is a whole number of at least 1.",
+                    [cid],
+                    path,
+                )
+                return None
+            if probe > MAX_TEETH:
+                self.err(
+                    Code.PARAMETER_TOO_LARGE,
+                    f"The {what} of '{cid}' ({show_number(raw)}) is above {MAX_TEETH}.",
+                    [cid],
+                    path,
+                )
+                return None
+            return value
+        if abs(probe) > (MAX_PARAMETER if plain else MAX_PARAMETER_EXACT):
+            self.err(
+                Code.PARAMETER_TOO_LARGE,
+                f"The {what} of '{cid}' ({show_number(raw)}) is larger than {MAX_PARAMETER:g}; check its unit.",
+                [cid],
+                path,
+            )
+            return None
+        if kind == POSITIVE and probe <= 0:
             self.err(
                 Code.NONPOSITIVE_STIFFNESS,
-                f"The {what} of '{cid}' is {shown}: it must be greater than zero (a shaft without "
+                f"The {what} of '{cid}' is {show_number(raw)}: it must be greater than zero (a shaft without "
                 "stiffness transmits nothing; remove it instead).",
                 [cid],
                 path,
             )
             return None
-        if kind == NONNEGATIVE and value < 0:
+        if kind == NONNEGATIVE and probe < 0:
             self.err(
                 Code.NEGATIVE_PARAMETER,
-                f"The {what} of '{cid}' is {shown}: it cannot be negative.",
+                f"The {what} of '{cid}' is {show_number(raw)}: it cannot be negative.",
                 [cid],
                 path,
             )
