@@ -418,36 +418,56 @@ function useEntryFilter<T extends { i: number; j: number }>(entries: readonly T[
   return { rowFilter, colFilter, setRowFilter, setColFilter, setPage, shown, filtered };
 }
 
+/** One label filter of the nonzero list ("label contains"). */
+function LabelFilter({
+  title,
+  label,
+  value,
+  onChange,
+}: {
+  title: string;
+  label: string;
+  value: string;
+  onChange: (value: string) => void;
+}) {
+  return (
+    <label className="gs-sparse__filter">
+      {title}
+      <input
+        type="search"
+        value={value}
+        aria-label={label}
+        placeholder="label contains…"
+        onChange={(e) => {
+          onChange(e.target.value);
+        }}
+      />
+    </label>
+  );
+}
+
 function FilterBar({ name, what, filter }: { name: string; what: string; filter: ReturnType<typeof useEntryFilter> }) {
   const { rowFilter, colFilter, setRowFilter, setColFilter, setPage, shown } = filter;
   return (
     <div className="gs-sparse__filters">
-      <label className="gs-sparse__filter">
-        Row
-        <input
-          type="search"
-          value={rowFilter}
-          aria-label={`Filter the ${what} of ${name} by row label`}
-          placeholder="label contains…"
-          onChange={(e) => {
-            setRowFilter(e.target.value);
-            setPage(0);
-          }}
-        />
-      </label>
-      <label className="gs-sparse__filter">
-        Column
-        <input
-          type="search"
-          value={colFilter}
-          aria-label={`Filter the ${what} of ${name} by column label`}
-          placeholder="label contains…"
-          onChange={(e) => {
-            setColFilter(e.target.value);
-            setPage(0);
-          }}
-        />
-      </label>
+      <LabelFilter
+        title="Row"
+        label={`Filter the ${what} of ${name} by row label`}
+        value={rowFilter}
+        onChange={(v) => {
+          setRowFilter(v);
+          setPage(0);
+        }}
+      />
+      <LabelFilter
+        title="Column"
+        label={`Filter the ${what} of ${name} by column label`}
+        value={colFilter}
+        onChange={(v) => {
+          setColFilter(v);
+          setPage(0);
+        }}
+      />
       <span className="gs-sparse__pages">
         <button
           type="button"
