@@ -10,7 +10,7 @@ EDITOR_SOURCES := $(shell find $(FRONTEND)/src $(FRONTEND)/public $(FRONTEND)/sc
 	$(FRONTEND)/index.html $(FRONTEND)/vite.config.ts $(FRONTEND)/tsconfig.json shared-schema/topology.schema.json \
 	shared-schema/openapi.json
 
-.PHONY: run demo test lint typecheck unit e2e frontend-check editor chromium octave tex bench load setup clean openapi generate
+.PHONY: run demo test quick lint typecheck unit e2e frontend-check editor chromium octave tex bench bench-editor load setup clean openapi generate
 
 setup: $(STAMP)
 
@@ -40,8 +40,8 @@ demo: setup
 	$(BIN)/gearspace model shared-schema/examples/paper_fig3.json
 
 lint: setup
-	$(BIN)/ruff check backend tests benchmarks
-	$(BIN)/ruff format --check backend tests benchmarks
+	$(BIN)/ruff check backend tests benchmarks tools
+	$(BIN)/ruff format --check backend tests benchmarks tools
 
 typecheck: setup
 	$(BIN)/mypy
@@ -57,7 +57,7 @@ openapi: setup $(NODE_STAMP)
 # (frontend/src/model/*.generated.ts) and the OpenAPI spec that embeds the schema. Tests fail when
 # one is stale: tests/test_component_table.py, npm run check:types, tests/api/test_endpoints.py.
 generate: setup $(NODE_STAMP)
-	$(BIN)/python -m gearspace.core._gen_table
+	$(BIN)/python tools/gen_component_table.py
 	cd $(FRONTEND) && npm run gen:types
 	$(MAKE) openapi
 
@@ -88,11 +88,22 @@ e2e: setup editor chromium
 
 test: lint typecheck frontend-check unit e2e
 
+# The edit-test loop, in well under 2 minutes: lint, types, and the unit tests less the slow ones (-m slow: property
+# runs, the wheel build, live servers), those needing a tool `make test` installs (-m tools: Octave, pdfLaTeX) and
+# the end-to-end ones (Chromium). test_schemathesis.py (slow) is not even collected: schemathesis builds its cases
+# at collection, ~20 s before -m could deselect them. The same linters run before each commit: .pre-commit-config.yaml.
+quick: lint typecheck
+	$(BIN)/python -m pytest -n 2 -q -m "not slow and not tools" --ignore=tests/e2e --ignore=tests/api/test_schemathesis.py
+
 bench: setup
 	$(BIN)/python benchmarks/run.py
 
 load: setup
 	$(BIN)/python benchmarks/load.py
+
+# The editor opening a layout-less chain of 200 and 1,000 shafts in headless Chromium: open, layout, draw (issue 17).
+bench-editor: setup editor chromium
+	$(BIN)/python benchmarks/editor_open.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache .hypothesis $(FRONTEND)/node_modules $(FRONTEND)/dist test-artifacts

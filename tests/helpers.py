@@ -6,7 +6,7 @@ import copy
 import json
 from fractions import Fraction
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import sympy as sp
 
@@ -14,6 +14,7 @@ import gearspace
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "shared-schema" / "examples"
+T = TypeVar("T")
 
 
 def load_json(path: Path) -> Any:
@@ -45,9 +46,16 @@ def speed_ratio(model: gearspace.Model, inp: str, out: str) -> Fraction:
     return speeds[inp] / speeds[out]
 
 
+def present(value: T | None) -> T:
+    """``value``, which the test expects there (the matrices of a model with values, the shift table of a preset
+    that has one, ...): asserted not None, which also tells the type checker so."""
+    assert value is not None
+    return value
+
+
 def motion(model: gearspace.Model, coordinate: int = 0) -> dict[str, Fraction]:
     """Every state's value along one column of J_x (the motion where that coordinate is 1)."""
-    jx = model.J_x.exact
+    jx = present(model.J_x.exact)
     return {s.id: Fraction(str(jx[i, coordinate])) for i, s in enumerate(model.states)}
 
 
@@ -126,7 +134,7 @@ def parse_symbolic(text: str, names: set[str] | dict[str, Any]) -> sp.Expr:
     names such as ``E`` or ``I`` are not sympy's constants)."""
     from sympy.parsing.sympy_parser import parse_expr
 
-    return parse_expr(text, local_dict={name: sp.Symbol(name) for name in names})  # type: ignore[no-any-return]
+    return parse_expr(text, local_dict={name: sp.Symbol(name) for name in names})
 
 
 def substituted_answer(answer: dict[str, Any], symbols: set[str]) -> dict[str, sp.Matrix]:

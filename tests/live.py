@@ -42,7 +42,8 @@ class Server:
     def health(self, client: httpx.Client) -> dict[str, Any]:
         response = client.get("/api/health")
         assert response.status_code == 200, response.text
-        return response.json()
+        body: dict[str, Any] = response.json()
+        return body
 
     def wait_idle(self, client: httpx.Client, idle: int, limit: float) -> tuple[bool, dict[str, Any]]:
         """Poll /api/health until ``idle`` workers are idle, for at most ``limit`` seconds."""

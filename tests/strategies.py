@@ -90,7 +90,7 @@ def topologies(draw: st.DrawFn, *, symbolic: bool = False, max_shafts: int = 6, 
         components.append(torque(f"T{i}", draw(st.sampled_from(shafts))))
     for i in range(draw(st.integers(0, 2))):
         components.append(speed_sensor(f"n{i}", draw(st.sampled_from(shafts))))
-    if flexes and draw(st.booleans()):
+    if len(flexes) > 0 and draw(st.booleans()):  # (not `flexes and`: mypy would read the draw as a list)
         components.append(
             {"id": "tq", "type": "torsion_sensor", "ports": {"flexible_shaft": draw(st.sampled_from(flexes))}}
         )

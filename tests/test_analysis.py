@@ -1,10 +1,12 @@
-"""The dynamic analysis (gearspace.analysis) against closed forms, an independent undamped eigenproblem in angles,
-numpy on the model's own A, momentum conservation at a clutch, and DC gains."""
+"""The dynamic analysis (gearspace.analysis, and its request adapter gearspace.api.analysis_request) against closed
+forms, an independent undamped eigenproblem in angles, numpy on the model's own A, momentum conservation at a clutch,
+and DC gains; the modes and DC gains computed once per model."""
 
 from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from typing import Any
 
 import numpy as np
@@ -17,14 +19,17 @@ from hypothesis import strategies as st
 import gearspace
 from gearspace import analysis
 from gearspace.analysis import AnalysisError, Signal
+from gearspace.api.analysis_request import analyze_request
 from tests.helpers import (
     EXAMPLES,
+    ROOT,
     clutch,
     document,
     flex,
     gear,
     ground,
     load_json,
+    present,
     shaft,
     speed_sensor,
     torque,
@@ -49,11 +54,11 @@ def test_a_damped_shaft_is_a_first_order_lag() -> None:
     (mode,) = analysis.modes(linear)
     assert mode.kind == "real" and mode.eigenvalue == pytest.approx(-d / J)
     assert mode.time_constant_s == pytest.approx(J / d) and mode.damping_ratio == pytest.approx(1.0)
-    response = analysis.time_response(linear, [mode], "step", t_end=20, points=201, dc_gain=analysis.dc_gains(linear))
+    response = analysis.time_response(linear, "step", t_end=20, points=201)
     t = response.t
     assert response.outputs["n"] == pytest.approx((1 - np.exp(-d * t / J)) / d, abs=1e-12)  # J w' = -d w + 1
     assert response.final_value == {"n": pytest.approx(1 / d)}
-    impulse = analysis.time_response(linear, [mode], "impulse", t_end=20, points=201)
+    impulse = analysis.time_response(linear, "impulse", t_end=20, points=201)
     assert impulse.outputs["n"] == pytest.approx(np.exp(-d * t / J) / J, abs=1e-12)
 
 
@@ -70,7 +75,7 @@ def two_inertias(J1: float, J2: float, k: float, damping: float = 0.0) -> dict[s
 
 def test_two_inertias_on_a_spring() -> None:
     J1, J2, k = 0.5, 2.0, 800.0
-    result = analysis.analyze(two_inertias(J1, J2, k), frequency_response={"points": 400})
+    result = analyze_request(two_inertias(J1, J2, k), {"frequency_response": {"points": 400}})
     kinds = [m["kind"] for m in result["modes"]]
     assert kinds == ["rigid", "oscillating"]
     omega = math.sqrt(k * (J1 + J2) / (J1 * J2))
@@ -118,7 +123,7 @@ def paper() -> dict[str, Any]:
 def test_the_paper_example_against_numpy_on_its_own_A() -> None:
     model = gearspace.build_model(paper(), symbolic=False)
     A = np.asarray(model.A.numeric)
-    result = analysis.analyze(paper(), frequency_response={})
+    result = analyze_request(paper(), {"frequency_response": {}})
     expected = sorted(np.linalg.eigvals(A), key=lambda z: (abs(z), z.imag))
     found = [complex(m["eigenvalue"]["re"], m["eigenvalue"]["im"]) for m in result["modes"]]
     listed = [z for z in expected if z.imag >= -1e-12]  # one per conjugate pair
@@ -159,7 +164,7 @@ def test_undamped_frequencies_equal_the_eigenproblem_in_angles() -> None:
     speed_cols = [k for k, q in enumerate(model.coordinates) if model.states[states.index(q)].kind == "speed"]
     J_x = np.array(model.J_x.exact, dtype=object).astype(float)
     G = J_x[np.ix_(speed_rows, speed_cols)]
-    inertias = np.array([float(model.M_bar.exact[i, i]) for i in speed_rows])
+    inertias = np.array([float(present(model.M_bar.exact)[i, i]) for i in speed_rows])
     M_theta = G.T @ np.diag(inertias) @ G
     K = np.zeros_like(M_theta)
     row_of = {states[i]: r for r, i in enumerate(speed_rows)}
@@ -210,14 +215,16 @@ def test_a_clutch_engagement_keeps_the_momentum_and_loses_the_classical_energy()
 
 def test_an_upshift_of_the_eight_speed() -> None:
     doc = load_json(EXAMPLES / "eight_speed_automatic.json")
-    result = analysis.analyze(
+    result = analyze_request(
         doc,
-        shift={
-            "sequence": [{"time": 0, "mode": "1"}, {"time": 0.5, "mode": "2"}],
-            "inputs": {"T_engine": {"kind": "constant", "value": 100}},
-            "initial_state": {"input": 100},
-            "t_end": 1.0,
-            "points": 201,
+        {
+            "shift": {
+                "sequence": [{"time": 0, "mode": "1"}, {"time": 0.5, "mode": "2"}],
+                "inputs": {"T_engine": {"kind": "constant", "value": 100}},
+                "initial_state": {"input": 100},
+                "t_end": 1.0,
+                "points": 201,
+            }
         },
     )
     shift = result["shift"]
@@ -239,7 +246,7 @@ def test_an_upshift_of_the_eight_speed() -> None:
 
 def test_a_very_stiff_shaft_does_not_blow_up_and_the_grid_is_flagged() -> None:
     doc = two_inertias(0.5, 2.0, 1e12, damping=1.0)
-    result = analysis.analyze(doc, time_response={"kind": "step", "t_end": 1.0, "points": 101})
+    result = analyze_request(doc, {"time_response": {"kind": "step", "t_end": 1.0, "points": 101}})
     values = result["time_response"]["outputs"]["n_b"]
     assert all(v is not None and math.isfinite(v) for v in values)
     # the rigid rotation under a unit torque: w = t / (J1 + J2) (the spring's wiggle is tiny at this stiffness)
@@ -251,27 +258,26 @@ def test_an_unstable_model_is_reported() -> None:
     # No document gives one (every component is passive); a model changed by hand does.
     linear = linear_of(one_shaft())
     grown = dataclasses.replace(linear, A=-linear.A)
-    found = analysis.modes(grown)
-    codes = [d.code.value for d in analysis._mode_warnings(found)]
+    codes = [d.code.value for d in analysis.mode_warnings(grown)]
     assert codes == ["unstable_model"]
-    response = analysis.time_response(grown, found, "step", t_end=1e5, points=101)
+    response = analysis.time_response(grown, "step", t_end=1e5, points=101)
     assert np.isnan(response.outputs["n"][-1])  # diverged: no number, not garbage
 
 
 def test_bad_requests_name_the_problem() -> None:
     with pytest.raises(AnalysisError, match="'nope' is not an input"):
-        analysis.analyze(paper(), time_response={"input": "nope"})
+        analyze_request(paper(), {"time_response": {"input": "nope"}})
     with pytest.raises(AnalysisError, match="2 to 5000 points"):
-        analysis.analyze(paper(), frequency_response={"points": 10**6})
+        analyze_request(paper(), {"frequency_response": {"points": 10**6}})
     with pytest.raises(AnalysisError, match="breaks the constraints"):
-        analysis.analyze(paper(), time_response={"initial_state": {"w1": 1.0, "w2": 1.0}})
+        analyze_request(paper(), {"time_response": {"initial_state": {"w1": 1.0, "w2": 1.0}}})
     with pytest.raises(AnalysisError, match="mode '9'"):
-        analysis.analyze(
+        analyze_request(
             load_json(EXAMPLES / "eight_speed_automatic.json"),
-            shift={"sequence": [{"time": 0, "mode": "9"}], "t_end": 1},
+            {"shift": {"sequence": [{"time": 0, "mode": "9"}], "t_end": 1}},
         )
     with pytest.raises(AnalysisError, match="needs a numeric model"):
-        analysis.analyze(document(shaft("s", {"symbol": "J"}), torque("T", "s")))
+        analyze_request(document(shaft("s", {"symbol": "J"}), torque("T", "s")), {})
     with pytest.raises(AnalysisError, match="kinds: constant"):
         Signal.from_dict({"kind": "square"}, "T")
 
@@ -290,9 +296,7 @@ def test_a_ramp_simulation_is_exact() -> None:
     # J w' = -d w + s t  ->  w = (s/d) (t - tau (1 - e^{-t/tau})), tau = J/d: exact at any step (first-order hold)
     J, d, s = 2.0, 0.5, 3.0
     linear = linear_of(one_shaft(J, d))
-    response = analysis.time_response(
-        linear, analysis.modes(linear), "simulation", inputs={"T": Signal("ramp", slope=s)}, t_end=10, points=11
-    )
+    response = analysis.time_response(linear, "simulation", inputs={"T": Signal("ramp", slope=s)}, t_end=10, points=11)
     tau = J / d
     t = response.t
     assert response.outputs["n"] == pytest.approx(s / d * (t - tau * (1 - np.exp(-t / tau))), abs=1e-10)
@@ -326,7 +330,7 @@ def test_step_responses_of_stable_models_settle_at_the_dc_gain(doc: dict[str, An
     assert all(m.eigenvalue.real < 0 for m in found)
     slowest = max(m.time_constant_s or 0 for m in found)
     dc = analysis.dc_gains(linear)
-    response = analysis.time_response(linear, found, "step", t_end=30 * slowest, points=3000, dc_gain=dc)
+    response = analysis.time_response(linear, "step", t_end=30 * slowest, points=3000)
     assert dc is not None
     assert response.outputs["n"][-1] == pytest.approx(dc[0, 0], rel=1e-6, abs=1e-9)
     assert response.final_value["n"] == pytest.approx(dc[0, 0])
@@ -353,3 +357,102 @@ def test_only_the_lowest_modes_carry_their_shapes() -> None:
     assert [bool(m.shape) for m in found] == [True] * 3 + [False] * (len(found) - 3)
     assert all(m.dominant for m in found)  # named for every mode
     assert [m.eigenvalue for m in found] == [m.eigenvalue for m in analysis.modes(linear)]
+
+
+# -- the library's shape: a model in, values out; what several analyses need computed once ----------------------
+
+
+def test_the_modes_and_dc_gains_are_computed_once_per_model(monkeypatch: pytest.MonkeyPatch) -> None:
+    from gearspace.analysis import frequency, gains
+    from tests.cases import chain
+
+    calls = {"eig": 0, "dc": 0}
+    eig = np.linalg.eig
+
+    def counted_eig(a: Any) -> Any:
+        calls["eig"] += 1
+        return eig(a)
+
+    def counted_gains(*arrays: Any) -> Any:
+        calls["dc"] += 1
+        return gains.steady_state_gains(*arrays)
+
+    monkeypatch.setattr(np.linalg, "eig", counted_eig)
+    monkeypatch.setattr("gearspace.analysis.linear.steady_state_gains", counted_gains)
+    doc = chain(50, symbolic=False)
+    lm = linear_of(doc)
+    assert len(lm.coordinates) > frequency.MODAL_ABOVE  # the responses come from the eigendecomposition too
+    assert lm.modes() is lm.modes() and analysis.modes(lm) == list(lm.modes())
+    analysis.frequency_response(lm, points=50)
+    analysis.time_response(lm, "step", points=50)
+    analysis.mode_warnings(lm)
+    assert calls == {"eig": 1, "dc": 1}
+    # ... and once per request of the service, which asks for all of them
+    analyze_request(doc, {"frequency_response": {"points": 50}, "time_response": {"points": 50}})
+    assert calls == {"eig": 2, "dc": 2}
+    # A changed model is a new one, with its own modes; the kept values cannot go stale under a change in place.
+    grown = dataclasses.replace(lm, A=-lm.A)
+    assert grown.modes()[0].eigenvalue == pytest.approx(-lm.modes()[0].eigenvalue)
+    with pytest.raises(ValueError, match="read-only"):
+        lm.A[0, 0] = 1.0
+    dc = analysis.dc_gains(lm)
+    assert dc is not None and dc is not lm.dc_gains()  # the old function's copy may be changed by its caller
+    dc[0, 0] = 0.0
+
+
+def test_the_request_adapter_answers_with_the_library_values() -> None:
+    doc = paper()
+    options = {
+        "modes": True,
+        "frequency_response": {"pairs": [{"input": "T_engine", "output": "n_wheel_L"}], "points": 100},
+        "time_response": {"kind": "step", "t_end": 5, "points": 101},
+    }
+    answer = analyze_request(doc, options)
+    lm = linear_of(doc)
+    assert answer["modes"] == [m.to_dict() for m in lm.modes()]
+    bode = analysis.frequency_response(lm, [("T_engine", "n_wheel_L")], points=100)
+    assert answer["frequency_response"] == bode.to_dict()
+    assert answer["time_response"] == analysis.time_response(lm, "step", t_end=5, points=101).to_dict()
+    assert analyze_request(doc, {"modes": False})["modes"] is None
+    assert analysis.Mode is analysis.VibrationMode  # the name before issue 17
+    with pytest.raises(AnalysisError, match="no part 'colour'"):
+        analyze_request(doc, {"colour": "red"})
+    with pytest.raises(AnalysisError, match="time_response of an analysis request is an object"):
+        analyze_request(doc, {"time_response": [1]})
+    with pytest.raises(gearspace.TopologyError):
+        analyze_request({"schema_version": 1, "components": [{"id": "s", "type": "rigid_shaft", "inertia": -1}]}, {})
+
+
+def test_a_shift_of_a_linear_model_defaults_its_horizon_to_the_model_s_modes() -> None:
+    doc = load_json(EXAMPLES / "eight_speed_automatic.json")
+    lm = analysis.linear_model(gearspace.build_model(doc, symbolic=False))
+    sequence = [{"time": 0, "mode": "1"}, {"time": 0.05, "mode": "2"}]
+    of_model = analysis.simulate_shift(lm, sequence, points=101)
+    assert of_model.t[-1] == pytest.approx(analysis.default_horizon(lm, 101))
+    of_topology = analysis.simulate_shift(gearspace.load(doc), sequence, points=101)
+    assert of_topology.t.tolist() == of_model.t.tolist()
+    assert of_topology.events == of_model.events
+
+
+def test_the_python_block_of_docs_dynamics_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+    block = re.search(r"```python\n(.*?)```", (ROOT / "docs" / "dynamics.md").read_text(), re.S)
+    assert block is not None
+    namespace: dict[str, Any] = {}
+    exec(compile(block.group(1), "docs/dynamics.md", "exec"), namespace)
+    assert namespace["modes"] == namespace["lm"].modes() and namespace["warnings"] == []
+    assert namespace["bode"].pairs[0].dc_gain == pytest.approx(-2.8504, abs=1e-4)
+
+
+def test_the_request_adapter_s_example_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The service's modules are not among tests/test_readme.py's documented ones: the adapter's Examples run here."""
+    import doctest
+
+    from gearspace.api import analysis_request
+
+    monkeypatch.chdir(ROOT)
+    (test,) = doctest.DocTestFinder(exclude_empty=True).find(analysis_request.analyze_request)
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    report: list[str] = []
+    runner.run(test, out=report.append)
+    assert runner.failures == 0 and runner.tries >= 3, "".join(report)

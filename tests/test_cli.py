@@ -59,3 +59,25 @@ def test_modes_prints_the_shift_table(capsys: pytest.CaptureFixture[str]) -> Non
     assert "needs the input and the output shaft" in capsys.readouterr().out
     assert main(["modes", str(EXAMPLES / "paper_fig3.json"), "--input", "w1", "--output", "w4"]) == 0
     assert "multi_dof" in capsys.readouterr().out  # the differential: the other wheel's torque reacts
+
+
+def test_shift_table_prints_the_gears_and_modes_is_its_first_name(capsys: pytest.CaptureFixture[str]) -> None:
+    eight_speed = str(EXAMPLES / "eight_speed_automatic.json")
+    assert main(["shift-table", eight_speed]) == 0
+    table = capsys.readouterr().out
+    assert table.splitlines()[1].startswith("gear   1  2  3  4  5  dof  status")
+    assert "1      ●  ●  ●  ·  ·    1  gear          4.6957  1.500 to 2 (single-element)" in table
+    assert main(["modes", eight_speed]) == 0
+    assert capsys.readouterr().out == table
+    assert main(["shift-table", eight_speed, "--enumerate", "--json"]) == 0
+    gears = json.loads(capsys.readouterr().out)
+    assert main(["modes", eight_speed, "--enumerate", "--json"]) == 0
+    modes = json.loads(capsys.readouterr().out)
+    assert list(gears)[4] == "gears" and list(modes)[4] == "modes" and "modes" not in gears
+    assert modes["modes"] == gears["gears"] and len(gears["gears"]) == 32
+    assert {k: v for k, v in modes.items() if k != "modes"} == {k: v for k, v in gears.items() if k != "gears"}
+    with pytest.raises(SystemExit):
+        main(["modes", "--help"])
+    assert 'first name of shift-table, kept: the same analysis; its --json has the rows under "modes"' in " ".join(
+        capsys.readouterr().out.split()
+    )

@@ -1,6 +1,6 @@
 """One definition of each component: the schema, and the tables generated from it.
 
-* ``backend/gearspace/core/component_table.py`` (engine) and
+* ``backend/gearspace/core/component_table.py`` (engine, written by ``tools/gen_component_table.py``) and
   ``frontend/src/model/components.generated.ts`` (editor) are current and hold the same table;
 * a component type added to (a copy of) the schema flows into both tables, and the parser
   reads it with nothing but its class added;
@@ -20,9 +20,11 @@ from typing import Any
 import pytest
 
 import gearspace
-from gearspace.core import _gen_table, component_table, parse
+from gearspace.core import component_spec, component_table, parse
 from gearspace.core.component_table import COMPONENTS, LIMITS, MODEL_NEUTRAL
 from gearspace.core.topology import PORTS, without_model_neutral
+from gearspace.transmission import MAX_SHIFT_ELEMENTS_ENUMERATED
+from tools import gen_component_table
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA_PATH = ROOT / "shared-schema" / "topology.schema.json"
@@ -58,6 +60,14 @@ def python_module_table() -> Any:
     )
 
 
+def run_generated(text: str) -> dict[str, Any]:
+    """The namespace of a generated module's text, run as a module of ``gearspace.core`` (whose
+    ``component_spec`` it imports its classes from)."""
+    namespace: dict[str, Any] = {"__name__": "gearspace.core.generated_for_a_test", "__package__": "gearspace.core"}
+    exec(compile(text, "component_table.py", "exec"), namespace)
+    return namespace
+
+
 def node_table(schema_path: Path) -> Any:
     """componentTable() of the editor's generator, run by node on a schema file."""
     script = (
@@ -86,23 +96,51 @@ needs_node = pytest.mark.skipif(
 
 def test_the_python_table_is_current() -> None:
     """Fails when the schema changed without `make generate`."""
-    assert _gen_table.OUT_PATH.read_text(encoding="utf-8") == _gen_table.generate(), (
+    assert gen_component_table.OUT_PATH.read_text(encoding="utf-8") == gen_component_table.generate(), (
         "backend/gearspace/core/component_table.py is stale: run `make generate`"
     )
 
 
+def test_the_generated_module_is_data_only() -> None:
+    """Its classes are the hand-written component_spec.py's; the module only imports them and assigns the table."""
+    import ast
+
+    tree = ast.parse(Path(component_table.__file__).read_text(encoding="utf-8"))
+    docstring, *body = tree.body
+    assert isinstance(docstring, ast.Expr) and "GENERATED" in ast.literal_eval(docstring.value)
+    assert all(isinstance(node, (ast.ImportFrom, ast.AnnAssign)) for node in body), [type(n).__name__ for n in body]
+    imports = {(node.module, node.level) for node in body if isinstance(node, ast.ImportFrom)}
+    assert imports == {("__future__", 0), ("typing", 0), ("component_spec", 1)}
+    assert type(COMPONENTS["clutch"]) is component_spec.ComponentSpec
+    assert [
+        node.target.id for node in body if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name)
+    ] == [
+        "LIMITS",
+        "DOCUMENT_FIELDS",
+        "MODEL_NEUTRAL",
+        "COMPONENTS",
+    ]
+
+
+def test_the_generator_is_no_part_of_the_package() -> None:
+    import importlib.util
+
+    assert importlib.util.find_spec("gearspace.core._gen_table") is None
+    assert Path(gen_component_table.__file__).resolve() == ROOT / "tools" / "gen_component_table.py"
+
+
 def test_the_python_module_holds_the_schemas_table() -> None:
-    assert python_module_table() == as_json(_gen_table.component_table(schema()))
+    assert python_module_table() == as_json(gen_component_table.component_table(schema()))
 
 
 def test_the_editor_table_is_the_engines() -> None:
     """The committed components.generated.ts holds the same table (its freshness: npm run check:types)."""
-    assert ts_table(TS_TABLE.read_text(encoding="utf-8")) == as_json(_gen_table.component_table(schema()))
+    assert ts_table(TS_TABLE.read_text(encoding="utf-8")) == as_json(gen_component_table.component_table(schema()))
 
 
 @needs_node
 def test_both_generators_read_the_schema_alike() -> None:
-    assert node_table(SCHEMA_PATH) == as_json(_gen_table.component_table(schema()))
+    assert node_table(SCHEMA_PATH) == as_json(gen_component_table.component_table(schema()))
 
 
 # --------------------------------------------------------------------------- the table
@@ -229,7 +267,7 @@ def test_a_new_component_type_flows_into_the_python_table() -> None:
 
     extended = with_belt_drive(schema())
     jsonschema.Draft202012Validator.check_schema(extended)
-    table = _gen_table.component_table(extended)
+    table = gen_component_table.component_table(extended)
     belt = table["components"]["belt_drive"]
     assert (belt["name"], belt["group"], belt["id_prefix"], belt["model_neutral"]) == (
         "Belt drive",
@@ -245,8 +283,7 @@ def test_a_new_component_type_flows_into_the_python_table() -> None:
         ("radius_driver", "positive", "m", 0.1, True)
     ]
     # and into the module's text: it runs and has the new row
-    namespace: dict[str, Any] = {}
-    exec(compile(_gen_table.render(table), "component_table.py", "exec"), namespace)
+    namespace = run_generated(gen_component_table.render(table))
     spec = namespace["COMPONENTS"]["belt_drive"]
     assert [p.name for p in spec.ports] == ["driver", "driven"]
     assert spec.parameters[0].display_name == "Radius driver"
@@ -258,7 +295,7 @@ def test_a_new_component_type_flows_into_the_editor_table(tmp_path: Path) -> Non
     path = tmp_path / "topology.schema.json"
     path.write_text(json.dumps(extended), encoding="utf-8")
     editor = node_table(path)
-    assert editor == as_json(_gen_table.component_table(extended))
+    assert editor == as_json(gen_component_table.component_table(extended))
     assert editor["components"]["belt_drive"]["ports"][0]["short"] == "in"
 
 
@@ -278,8 +315,9 @@ class BeltDrive:
 def test_the_parser_reads_a_new_type_from_its_row(monkeypatch: pytest.MonkeyPatch) -> None:
     """With the new row and its class, the generic reader does the rest: ports, their targets,
     parameters, unknown fields, and the usual diagnostics."""
-    namespace: dict[str, Any] = {}
-    exec(compile(_gen_table.render(_gen_table.component_table(with_belt_drive(schema()))), "t.py", "exec"), namespace)
+    namespace = run_generated(
+        gen_component_table.render(gen_component_table.component_table(with_belt_drive(schema())))
+    )
     monkeypatch.setitem(COMPONENTS, "belt_drive", namespace["COMPONENTS"]["belt_drive"])
     monkeypatch.setitem(parse.TYPE_NAMES, "belt_drive", "belt drive")
     monkeypatch.setitem(parse.CLASSES, "belt_drive", BeltDrive)
@@ -288,21 +326,23 @@ def test_the_parser_reads_a_new_type_from_its_row(monkeypatch: pytest.MonkeyPatc
         {"id": "b", "type": "rigid_shaft", "inertia": 1, "damping": 0},
     ]
     belt = {"id": "belt1", "type": "belt_drive", "ports": {"driver": "a", "driven": "b"}, "radius_driver": 0.1}
-    parser = parse._Parser()
-    topology = parser.document({"schema_version": 1, "components": [*shafts, belt]})
-    assert parser.diagnostics == []
+    reader = parse.Reader()
+    topology = parse.read_document(reader, {"schema_version": 1, "components": [*shafts, belt]})
+    assert reader.diagnostics == []
     assert topology is not None
     built = topology.by_id("belt1")
     assert isinstance(built, BeltDrive)
     assert (built.driver, built.driven, built.radius_driver.value) == ("a", "b", parse.exact(0.1))
 
     broken = {"id": "belt1", "type": "belt_drive", "ports": {"driver": "a", "driven": "belt1"}, "radius_driver": -1}
-    parser = parse._Parser()
+    reader = parse.Reader()
     assert (
-        parser.document({"schema_version": 1, "components": [*shafts, broken, {**broken, "id": "x", "color": 1}]})
+        parse.read_document(
+            reader, {"schema_version": 1, "components": [*shafts, broken, {**broken, "id": "x", "color": 1}]}
+        )
         is None
     )
-    codes = [d.code.value for d in parser.diagnostics]
+    codes = [d.code.value for d in reader.diagnostics]
     assert codes == [
         "nonpositive_stiffness",
         "unknown_field",
@@ -310,8 +350,8 @@ def test_the_parser_reads_a_new_type_from_its_row(monkeypatch: pytest.MonkeyPatc
         "not_a_rigid_shaft",
         "not_a_rigid_shaft",
         "unconnected_component",  # b: the belt's ports named the belt itself
-    ], [d.message for d in parser.diagnostics]
-    assert "'x' (belt drive) has an unknown field 'color'" in parser.diagnostics[1].message
+    ], [d.message for d in reader.diagnostics]
+    assert "'x' (belt drive) has an unknown field 'color'" in reader.diagnostics[1].message
 
 
 # --------------------------------------------------------------------------- what does not change the model
@@ -338,7 +378,7 @@ def test_the_model_document_drops_the_model_neutral_fields(path: Path) -> None:
 def test_the_parsers_shift_table_limits_are_the_schemas() -> None:
     defs = schema()["$defs"]
     table, mode = defs["shift_table"]["properties"], defs["shift_mode"]["properties"]
-    assert table["modes"]["maxItems"] == parse.MAX_SHIFT_MODES == 2**gearspace.core.modes.MAX_SHIFT_ELEMENTS_ENUMERATED
+    assert table["modes"]["maxItems"] == parse.MAX_SHIFT_MODES == 2**MAX_SHIFT_ELEMENTS_ENUMERATED
     assert table["shafts"]["maxItems"] == parse.MAX_SHIFT_SHAFTS
     assert mode["name"]["maxLength"] == parse.MAX_MODE_NAME_LENGTH
     assert tuple(table) == parse.SHIFT_TABLE_FIELDS

@@ -77,7 +77,7 @@ def test_a_path_that_cannot_be_a_file() -> None:
 
 def test_not_an_object() -> None:
     only_error([1, 2], Code.INVALID_DOCUMENT)
-    only_error(document("not a component"), Code.INVALID_DOCUMENT, path="/components/0")
+    only_error({**document(), "components": ["not a component"]}, Code.INVALID_DOCUMENT, path="/components/0")
 
 
 def test_schema_version() -> None:
@@ -207,6 +207,16 @@ def test_wrong_parameter_types() -> None:
 def test_symbol_names_are_never_evaluated(name: str) -> None:
     doc = document(shaft("a", {"symbol": name}), shaft("b"), PAIR[2])
     only_error(doc, Code.INVALID_SYMBOL_NAME, ("a",), "/components/0/inertia/symbol")
+
+
+@pytest.mark.parametrize("name", ["lambda", "class", "None", "True", "yield", "import"])
+def test_a_python_keyword_is_no_symbol_name(name: str) -> None:
+    """The pattern allows it, but the model's sympy text could not be read back (``lambda*x`` is no expression)."""
+    doc = document(shaft("a", {"symbol": name, "value": 1}), shaft("b"), PAIR[2])
+    e = only_error(doc, Code.INVALID_SYMBOL_NAME, ("a",), "/components/0/inertia/symbol")
+    assert f"'{name}'" in e.message and "keyword" in e.message
+    # a name that only starts like one is a name
+    assert gearspace.validate(document(shaft("a", {"symbol": f"{name}_1", "value": 1}), shaft("b"), PAIR[2])) == []
 
 
 def test_negative_inertia_and_damping() -> None:
@@ -434,12 +444,131 @@ def test_shift_table_errors_name_the_entry() -> None:
 def test_the_transmission_analysis_diagnostics() -> None:
     doc = document(*PAIR, *[clutch(f"c{i}", "a", "b", False) for i in range(13)])
     with pytest.raises(gearspace.TopologyError) as caught:
-        gearspace.analyze_modes(doc, input="a", output="b", enumerate=True)
+        gearspace.analyze_shift_table(doc, input="a", output="b", enumerate=True)
     assert [d.code for d in caught.value.errors] == [Code.TOO_MANY_MODES]
     parallel = document(shaft("a"), shaft("b"), clutch("c1", "a", "b", True), clutch("c2", "a", "b", True))
-    mode = gearspace.analyze_modes(parallel, input="a", output="b", modes=[("both", ["c1", "c2"])]).modes[0]
-    assert mode.status == "gear" and mode.element_torques == {"c1": None, "c2": None}
-    assert [w.code for w in mode.warnings] == [Code.REDUNDANT_CONSTRAINT, Code.INDETERMINATE_TORQUES]
+    both = gearspace.analyze_shift_table(parallel, input="a", output="b", gears=[("both", ["c1", "c2"])]).gears[0]
+    assert both.status == "gear" and both.element_torques == {"c1": None, "c2": None}
+    assert [w.code for w in both.warnings] == [Code.REDUNDANT_CONSTRAINT, Code.INDETERMINATE_TORQUES]
+
+
+# -- a topology built by hand (gearspace.Topology(...)) is checked like a document ------------------------------
+
+
+def hand_built(*components: Any, **fields: Any) -> gearspace.Topology:
+    return gearspace.Topology(tuple(components), **fields)
+
+
+def value(v: Any) -> gearspace.Parameter:
+    return gearspace.Parameter(None, v)
+
+
+def rigid(cid: str) -> gearspace.RigidShaft:
+    return gearspace.RigidShaft(cid, value(1), value(0))
+
+
+def hand_built_errors(topology: gearspace.Topology) -> list[tuple[Code, tuple[str, ...], str]]:
+    """The errors of a topology built by hand, the same from load, build_model and validate."""
+    with pytest.raises(gearspace.TopologyError) as info:
+        gearspace.load(topology)
+    with pytest.raises(gearspace.TopologyError) as built:
+        gearspace.build_model(topology)
+    assert built.value.diagnostics == info.value.diagnostics == tuple(gearspace.validate(topology))
+    return [(e.code, e.components, e.path) for e in info.value.errors]
+
+
+def test_a_hand_built_topology_with_a_bad_reference() -> None:
+    """Found when it is loaded, as for a document; not as a KeyError in the assembly."""
+    topology = hand_built(rigid("a"), rigid("b"), gearspace.SpurGear("g", "a", "nowhere", value(10), value(20)))
+    assert hand_built_errors(topology) == [
+        (Code.UNKNOWN_SHAFT, ("g",), "/components/2/ports/secondary"),
+        (Code.UNCONNECTED_COMPONENT, ("b",), "/components/1"),
+    ]
+    sensor = hand_built(rigid("a"), gearspace.TorqueInput("T", "a"), gearspace.SpeedSensor("n", "a "))
+    assert hand_built_errors(sensor) == [(Code.UNKNOWN_SHAFT, ("n",), "/components/2/ports/shaft")]
+    ordered = hand_built(rigid("a"), gearspace.TorqueInput("T", "a"), state_priority=("b",))
+    assert hand_built_errors(ordered) == [(Code.UNKNOWN_STATE, (), "/state_priority/0")]
+
+
+def test_a_hand_built_topology_with_duplicate_ids() -> None:
+    topology = hand_built(rigid("a"), rigid("a"), gearspace.TorqueInput("T", "a"))
+    assert hand_built_errors(topology) == [(Code.DUPLICATE_ID, ("a",), "/components/1/id")]
+    clash = hand_built(rigid("a"), rigid("b"), gearspace.SpurGear("a", "a", "b", value(10), value(20)))
+    assert hand_built_errors(clash) == [  # the second 'a' is not read, so nothing attaches the shafts
+        (Code.DUPLICATE_ID, ("a",), "/components/2/id"),
+        (Code.UNCONNECTED_COMPONENT, ("a",), "/components/0"),
+        (Code.UNCONNECTED_COMPONENT, ("b",), "/components/1"),
+    ]
+
+
+def test_a_hand_built_topology_with_wrong_port_kinds() -> None:
+    flexible = gearspace.FlexibleShaft("f", "a", "b", value(100), value(0))
+    torsion_of_a_rigid_shaft = hand_built(rigid("a"), rigid("b"), flexible, gearspace.TorsionSensor("t", "a"))
+    assert hand_built_errors(torsion_of_a_rigid_shaft) == [
+        (Code.NOT_A_FLEXIBLE_SHAFT, ("t", "a"), "/components/3/ports/flexible_shaft")
+    ]
+    gear_on_a_flexible_shaft = hand_built(
+        rigid("a"), rigid("b"), flexible, gearspace.SpurGear("g", "a", "f", value(10), value(20))
+    )
+    assert hand_built_errors(gear_on_a_flexible_shaft) == [
+        (Code.NOT_A_RIGID_SHAFT, ("g", "f"), "/components/3/ports/secondary")
+    ]
+    shifting_a_shaft = hand_built(
+        rigid("a"), rigid("b"), flexible, shift_table=gearspace.ShiftTable((gearspace.ShiftMode("1st", ("a",)),))
+    )
+    assert hand_built_errors(shifting_a_shaft) == [(Code.NOT_A_CLUTCH, ("a",), "/shift_table/modes/0/engaged/0")]
+
+
+def test_a_hand_built_topology_with_wrong_values() -> None:
+    """Whatever the objects hold, the parser says what is wrong (no AttributeError on the way)."""
+    unset = hand_built(gearspace.RigidShaft("a", value(None), value(-1)))
+    assert hand_built_errors(unset) == [
+        (Code.INVALID_PARAMETER, ("a",), "/components/0/inertia"),
+        (Code.NEGATIVE_PARAMETER, ("a",), "/components/0/damping"),
+    ]
+    keyword = hand_built(gearspace.RigidShaft("a", gearspace.Parameter("lambda", None), value(0)))
+    assert hand_built_errors(keyword) == [(Code.INVALID_SYMBOL_NAME, ("a",), "/components/0/inertia/symbol")]
+    not_components = hand_built("a shaft", 3)
+    assert hand_built_errors(not_components) == [
+        (Code.INVALID_DOCUMENT, (), "/components/0"),
+        (Code.INVALID_DOCUMENT, (), "/components/1"),
+    ]
+
+
+def test_a_right_hand_built_topology_is_read_as_its_document() -> None:
+    import pickle
+    from fractions import Fraction
+
+    import sympy
+
+    topology = hand_built(
+        gearspace.RigidShaft("a", value(Fraction(1, 3)), gearspace.Parameter("d", 0.5)),
+        gearspace.TorqueInput("T", "a"),
+        name="by hand",
+        layout={"a": {"x": 1, "y": 2}},
+    )
+    loaded = gearspace.load(topology)
+    assert loaded.to_document() == topology.to_document() == gearspace.load(loaded.to_document()).to_document()
+    assert (loaded.name, loaded.layout) == ("by hand", {"a": {"x": 1, "y": 2}})
+    inertia = loaded.by_id("a").parameters()["inertia"].value
+    assert inertia == sympy.Rational(1, 3)  # exact, not the float its document text would hold
+    exact_a = gearspace.build_model(topology).A.exact
+    assert exact_a is not None and exact_a[0, 0] == -sympy.Rational(3, 2)
+    # What load made is taken as it is, also after a trip to a worker process, and so is a change of engagement;
+    # a topology changed by dataclasses.replace is checked again.
+    assert gearspace.load(loaded) is loaded
+    assert gearspace.load(pickle.loads(pickle.dumps(loaded))) == loaded
+    assert gearspace.load(gearspace.with_engagement(loaded, [])) == loaded
+    renamed = dataclasses.replace(loaded, components=(*loaded.components[:1], gearspace.TorqueInput("T", "b")))
+    assert hand_built_errors(renamed) == [
+        (Code.UNKNOWN_SHAFT, ("T",), "/components/1/ports/shaft"),
+        (Code.UNCONNECTED_COMPONENT, ("a",), "/components/0"),
+    ]
+
+
+def test_a_layout_key_that_is_not_text() -> None:
+    """A dict document (not JSON) may have any key: a diagnostic, not a TypeError."""
+    only_error(document(*PAIR, layout={1: {"x": 0, "y": 0}}), Code.INVALID_LAYOUT, (), "/layout")
 
 
 def test_torque_and_sensor_helpers_are_valid() -> None:
@@ -457,16 +586,17 @@ def test_every_code_has_a_test() -> None:
 
 def test_the_dynamic_analysis_warnings() -> None:
     from gearspace import analysis
+    from gearspace.api.analysis_request import analyze_request
 
     def codes(result: dict[str, Any]) -> list[str]:
         return [w["code"] for w in result["warnings"]]
 
     free_pair = document(shaft("a"), shaft("b"), flex("f", "a", "b", stiffness=100, damping=0), torque("T", "a"))
-    assert codes(analysis.analyze(free_pair)) == [Code.UNDAMPED_MODES.value]
+    assert codes(analyze_request(free_pair, {})) == [Code.UNDAMPED_MODES.value]
     stiff = document(shaft("a"), shaft("b", damping=0.1), flex("f", "a", "b", stiffness=1e9), torque("T", "a"))
-    coarse = analysis.analyze(stiff, time_response={"kind": "step", "t_end": 1, "points": 11})
+    coarse = analyze_request(stiff, {"time_response": {"kind": "step", "t_end": 1, "points": 11}})
     assert codes(coarse) == [Code.COARSE_TIME_GRID.value]
     # no document of passive components is unstable: a model changed by hand is
     linear = analysis.linear_model(gearspace.build_model(document(shaft("s", 1, 1), torque("T", "s")), symbolic=False))
-    unstable = analysis.modes(dataclasses.replace(linear, A=-linear.A))
-    assert [d.code for d in analysis._mode_warnings(unstable)] == [Code.UNSTABLE_MODEL]
+    unstable = dataclasses.replace(linear, A=-linear.A)
+    assert [d.code for d in analysis.mode_warnings(unstable)] == [Code.UNSTABLE_MODEL]

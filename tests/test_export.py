@@ -7,13 +7,16 @@ tests fail, not skip, without Octave); JSON is the model answer.
 
 from __future__ import annotations
 
+import ast
 import copy
+import functools
 import inspect
 import json
 import runpy
 import shutil
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -23,8 +26,9 @@ import pytest
 import gearspace
 from gearspace import __version__
 from gearspace.__main__ import main
-from gearspace.core.export import EXPORT_FORMATS, stem
-from tests.helpers import EXAMPLES, document, flex, gear, load_json, shaft, speed_sensor, sym, torque
+from gearspace.core import exporters
+from gearspace.export import EXPORT_FORMATS, ExportError, MissingValues, export, stem, to_control
+from tests.helpers import EXAMPLES, document, flex, gear, load_json, present, shaft, speed_sensor, sym, torque
 
 CASES = ["paper_fig3", "eight_speed_automatic"]
 # Other values for build(**values) and for the edited .m script: an inertia, a damping, a stiffness.
@@ -127,7 +131,7 @@ def test_python_control_script_rebuilds_the_model(case: str, tmp_path: Path) -> 
     # every symbol a keyword argument of build, its value the default; build() is sys_model
     build = namespace["build"]
     defaults = {name: p.default for name, p in inspect.signature(build).parameters.items()}
-    assert defaults == {name: float(value) for name, value in model.symbols.items()}
+    assert defaults == {name: float(present(value)) for name, value in model.symbols.items()}
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -168,10 +172,10 @@ def test_a_model_without_symbols_is_written_as_numbers(tmp_path: Path) -> None:
     out = model.export("python-control")
     assert "def build" not in out.text and "sys_model = control.ss(" in out.text
     assert out.file_name == "model.py"  # a document without a name
-    assert repr(float(model.A.numeric[0, 0])) in out.text  # repr: round-trips float64
+    assert repr(float(present(model.A.numeric)[0, 0])) in out.text  # repr: round-trips float64
     system = run_python(out.text, tmp_path)["sys_model"]
     for name in MATRICES:
-        assert np.array_equal(getattr(system, name), model[name].numeric)  # exactly
+        assert np.array_equal(getattr(system, name), present(model[name].numeric))  # exactly
     assert_control_system(system, model)
 
 
@@ -190,28 +194,29 @@ def test_models_built_without_one_part(tmp_path: Path) -> None:
 
 
 def reserved_names_document() -> dict[str, Any]:
-    """Symbols named like Python keywords and like what the scripts use (A, ss, end, control, build)."""
+    """Symbols named like what the scripts use (np, A, ss, end, control, build); Python keywords are refused by the
+    parser (tests/test_diagnostics.py), so the Python script's keyword renaming is not reached from a document."""
     return document(
-        shaft("a", sym("lambda", 0.2), sym("A", 0.01)),
+        shaft("a", sym("np", 0.2), sym("A", 0.01)),
         shaft("b", sym("ss", 1.5), sym("end", 0.3)),
         gear("g", "a", "b", sym("control", 13), sym("build", 41)),
         shaft("c", sym("sys_model", 2), 0.1),
         flex("f", "b", "c", sym("D", 1e4), sym("zeros", 1.5)),
         torque("T.in", "a"),
         speed_sensor("n-out", "c"),
-        name="Reserved's names: A, ss & lambda",
+        name="Reserved's names: A, ss & np",
     )
 
 
 def test_reserved_symbol_names_are_renamed_in_python(tmp_path: Path) -> None:
     model = gearspace.build_model(reserved_names_document())
     out = model.export("python-control")
-    assert "lambda as lambda_" in out.text and "A as A_" in out.text
+    assert "np as np_" in out.text and "A as A_" in out.text
     assert "INPUTS = ['T_in']" in out.text and "OUTPUTS = ['n-out']" in out.text
     namespace = run_python(out.text, tmp_path)
     assert_control_system(namespace["sys_model"], model)
-    changed = gearspace.build_model(with_values(reserved_names_document(), {"lambda": 0.4, "D": 2e4}))
-    assert_control_system(namespace["build"](lambda_=0.4, D_=2e4), changed)
+    changed = gearspace.build_model(with_values(reserved_names_document(), {"np": 0.4, "D": 2e4}))
+    assert_control_system(namespace["build"](np_=0.4, D_=2e4), changed)
 
 
 # -- MATLAB / GNU Octave ----------------------------------------------------------------------------
@@ -280,6 +285,7 @@ def assert_octave_system(result: dict[str, Any], model: gearspace.Model) -> None
     assert {key: result[key] for key in ("states", "inputs", "outputs")} == names(model)
 
 
+@pytest.mark.tools  # GNU Octave
 @pytest.mark.parametrize("case", CASES)
 def test_matlab_script_runs_in_octave(case: str, tmp_path: Path) -> None:
     model = gearspace.build_model(example(case))
@@ -289,11 +295,13 @@ def test_matlab_script_runs_in_octave(case: str, tmp_path: Path) -> None:
     header = out.text.split("if exist")[0]
     assert model.topology.name in header and f"Gearspace {__version__}" in header
     assert "pkg load control" in out.text
-    for name, value in model.symbols.items():  # the parameters are variables at the top
-        assert f"\n{name} = {float(value):g};" in out.text or f"\n{name} = {float(value)!r};" in out.text
+    for name, given in model.symbols.items():  # the parameters are variables at the top
+        value = float(present(given))
+        assert f"\n{name} = {value:g};" in out.text or f"\n{name} = {value!r};" in out.text
     assert_octave_system(run_octave(out.text, tmp_path), model)
 
 
+@pytest.mark.tools  # GNU Octave
 @pytest.mark.parametrize("case", CASES)
 def test_matlab_script_with_an_edited_value(case: str, tmp_path: Path) -> None:
     """The user edits a parameter's value at the top of the script and runs it again."""
@@ -307,10 +315,11 @@ def test_matlab_script_with_an_edited_value(case: str, tmp_path: Path) -> None:
     assert_octave_system(run_octave(text, tmp_path), changed)
 
 
+@pytest.mark.tools  # GNU Octave
 def test_matlab_numbers_and_reserved_names_in_octave(tmp_path: Path) -> None:
     model = gearspace.build_model(reserved_names_document())
     out = model.export("matlab")
-    assert "ss as ss_" in out.text and "end as end_" in out.text and "\nlambda = 0.2;" in out.text
+    assert "ss as ss_" in out.text and "end as end_" in out.text and "\nnp = 0.2;" in out.text
     (tmp_path / "reserved").mkdir()
     assert_octave_system(run_octave(out.text, tmp_path / "reserved"), model)
     plain = gearspace.build_model(document(shaft("a", 0.2, 0.01), torque("T", "a"), speed_sensor("n", "a")))
@@ -336,7 +345,7 @@ def test_unknown_format() -> None:
     with pytest.raises(
         ValueError, match="Unknown export format 'simulink'; the formats are python-control, matlab, json"
     ):
-        model.export("simulink")  # type: ignore[arg-type]
+        model.export("simulink")
     assert EXPORT_FORMATS[:3] == ("python-control", "matlab", "json") and "fmu" in EXPORT_FORMATS
 
 
@@ -349,10 +358,68 @@ def test_scripts_need_every_value() -> None:
     model = gearspace.build_model(doc)
     for format in ("python-control", "matlab"):
         with pytest.raises(ValueError, match=r"2 parameters have no value: J_1, k\."):
-            model.export(format)  # type: ignore[arg-type]
+            model.export(format)
     with pytest.raises(ValueError, match="J_1, k"):
         model.to_control()
     assert json.loads(model.export("json").text)["matrices"]["A"]["numeric"] is None  # JSON: the symbolic model
+
+
+def test_missing_values_is_one_exception_for_every_format() -> None:
+    """Every format that needs the numbers raises MissingValues (an ExportError and a ValueError: the request's
+    problem), naming the symbols, with one message shape; the LaTeX document and JSON need no values."""
+    doc = example("paper_fig3")
+    for c in doc["components"]:
+        for field in ("inertia", "stiffness"):
+            if isinstance(c.get(field), dict) and c[field]["symbol"] in ("J_1", "k"):
+                del c[field]["value"]
+    model = gearspace.build_model(doc)
+    attempts: dict[str, Callable[[], object]] = {
+        name: functools.partial(model.export, name) for name in ("python-control", "matlab", "fmu", "modelica")
+    }
+    attempts["to_control"] = model.to_control
+    for name, attempt in attempts.items():
+        with pytest.raises(MissingValues) as raised:
+            attempt()
+        assert raised.value.missing == ("J_1", "k"), name
+        assert isinstance(raised.value, ExportError) and isinstance(raised.value, ValueError)
+        assert str(raised.value).endswith(", and 2 parameters have no value: J_1, k. Give them values in the document.")
+    for name in ("latex", "json"):
+        assert model.export(name).text
+
+
+def test_model_export_is_what_gearspace_export_registered(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Model.export and Model.to_control call the functions gearspace.export registered in the engine (which imports
+    nothing of it); without them they say what to import."""
+    model = gearspace.build_model(example("paper_fig3"))
+    assert model.export("matlab") == export(model, "matlab")
+    assert exporters.REGISTERED["to_control"] is to_control
+    monkeypatch.delitem(exporters.REGISTERED, "export")
+    monkeypatch.delitem(exporters.REGISTERED, "to_control")
+    with pytest.raises(RuntimeError, match=r"registered: they are in the package gearspace\.export"):
+        model.export("matlab")
+    with pytest.raises(RuntimeError, match="import gearspace"):
+        model.to_control()
+    assert export(model, "json").file_name.endswith(".json")  # gearspace.export itself needs no registry
+
+
+def test_the_engine_imports_no_export_format() -> None:
+    """No module of gearspace.core imports gearspace.export, or anything of the package above it (such as
+    gearspace.__version__), not even inside a function or under TYPE_CHECKING."""
+    core = Path(gearspace.__file__).parent / "core"
+    for path in sorted(core.rglob("*.py")):
+        package = ".".join(("gearspace", *path.relative_to(core.parent).parent.parts))
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                targets = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = package.rsplit(".", node.level - 1)[0] if node.level else ""
+                module = ".".join(part for part in (base, node.module) if part)
+                targets = [module] if node.module else [f"{module}.{alias.name}" for alias in node.names]
+            else:
+                continue
+            for target in targets:
+                inside = target == "gearspace.core" or target.startswith("gearspace.core.")
+                assert inside or not (target == "gearspace" or target.startswith("gearspace.")), (path, target)
 
 
 def test_file_names() -> None:

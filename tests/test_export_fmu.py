@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import subprocess
+import time
 import xml.etree.ElementTree as ET
 import zipfile
 from io import BytesIO
@@ -31,8 +32,11 @@ from fmpy.validation import validate_fmu
 
 import gearspace
 from gearspace.__main__ import main
-from gearspace.core.fmu import CompilerUnavailable, compiler
+from gearspace.export import CompileFailed, CompilerTimedOut, CompilerUnavailable, ExportError
+from gearspace.export import fmu as fmu_export
+from gearspace.export.fmu import compiler
 from tests.api.support import example
+from tests.helpers import present
 
 PRESETS = ["paper_fig3", "eight_speed_automatic"]
 T_END = 2.0
@@ -117,7 +121,7 @@ def test_names_survive(tmp_path: Path, preset: str) -> None:
     assert by["output"] == [y.id for y in model.outputs]
     assert by["parameter"] == list(model.symbols)  # the symbols as tunable parameters, the document's values
     starts = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter"}
-    assert starts == {s: float(v) for s, v in model.symbols.items()}
+    assert starts == {s: float(present(v)) for s, v in model.symbols.items()}
     assert [d.variable.derivative.name for d in md.derivatives] == list(model.coordinates)  # der(q) of the state q
     assert [d.variable.name for d in md.derivatives] == [f"der({q})" for q in model.coordinates]
     assert [o.variable.name for o in md.outputs] == [y.id for y in model.outputs]
@@ -175,8 +179,63 @@ def test_without_a_c_compiler(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -
     monkeypatch.setenv("PATH", str(tmp_path))
     with pytest.raises(CompilerUnavailable, match="no C compiler"):
         compiler()
-    with pytest.raises(RuntimeError, match="cannot build FMUs"):
+    with pytest.raises(CompilerUnavailable, match="cannot build FMUs"):
         gearspace.build_model(example("paper_fig3")).export("fmu")
+
+
+def fake_compiler(tmp_path: Path, text: str) -> Path:
+    """An executable ``cc`` in ``tmp_path`` with this text."""
+    path = tmp_path / "cc"
+    path.write_text(text, encoding="utf-8")
+    path.chmod(0o755)
+    return path
+
+
+def test_a_compiler_that_cannot_run_is_unavailable(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """$CC names an executable file that is no program (no #! line, no binary): CompilerUnavailable, not a crash."""
+    monkeypatch.setenv("CC", str(fake_compiler(tmp_path, "not a program\n")))
+    with pytest.raises(CompilerUnavailable, match="could not be run") as raised:
+        gearspace.build_model(example("paper_fig3")).export("fmu")
+    assert not isinstance(raised.value, (ValueError, RuntimeError))
+
+
+def test_a_compiler_past_its_time_is_a_time_out(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """A compiler that runs past COMPILE_TIMEOUT is stopped, with the processes it started (here a sleep that holds
+    the pipe, as cc1 would): CompilerTimedOut, said as a time-out, not as a missing compiler."""
+    monkeypatch.setenv("CC", str(fake_compiler(tmp_path, "#!/bin/sh\nsleep 60 &\nwait\n")))
+    monkeypatch.setattr(fmu_export, "COMPILE_TIMEOUT", 0.5)
+    started = time.monotonic()
+    with pytest.raises(CompilerTimedOut, match=r"did not build the FMU within 0\.5 s") as raised:
+        gearspace.build_model(example("paper_fig3")).export("fmu")
+    assert time.monotonic() - started < 20  # the sleep was stopped too, else the pipe stays open for 60 s
+    assert isinstance(raised.value, ExportError) and not isinstance(raised.value, CompilerUnavailable)
+
+
+def test_c_that_does_not_compile_is_a_compile_failure(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Generated C the compiler rejects is a bug of Gearspace: CompileFailed with the compiler's message (not a
+    missing compiler, not a request problem)."""
+    monkeypatch.setattr(fmu_export, "model_header", lambda *args: "#error the model's part is broken\n")
+    with pytest.raises(CompileFailed, match="the model's part is broken") as raised:
+        gearspace.build_model(example("paper_fig3")).export("fmu")
+    assert not isinstance(raised.value, (ValueError, RuntimeError, CompilerUnavailable))
+    assert str(raised.value).startswith(f"The C compiler {compiler()} failed to build the FMU:")
+
+
+def test_the_runtime_is_a_c_file_beside_the_module() -> None:
+    """The C that is the same for every model is fmu_runtime.c (package data with the FMI headers); the Python
+    writes only the model's part, in place of the runtime's include of it."""
+    runtime = fmu_export.RUNTIME.read_text(encoding="utf-8")
+    assert runtime.count(fmu_export.MODEL_INCLUDE) == 1 and "fmi2Instantiate" in runtime
+    assert {p.name for p in fmu_export.HEADERS.glob("*.h")} == {
+        "fmi2Functions.h",
+        "fmi2FunctionTypes.h",
+        "fmi2TypesPlatform.h",
+    }
+    model = gearspace.build_model(example("paper_fig3"))
+    out = zipfile.ZipFile(BytesIO(model.export("fmu").content))
+    source = next(out.read(name).decode() for name in out.namelist() if name.startswith("sources/"))
+    assert fmu_export.MODEL_INCLUDE not in source and runtime.split(fmu_export.MODEL_INCLUDE)[1] in source
+    assert "#define NX 4" in source and "static void matrices(const fmi2Real *p" in source
 
 
 def test_the_archive_is_an_fmu(tmp_path: Path) -> None:

@@ -12,8 +12,8 @@ import pytest
 
 import gearspace
 from gearspace import __version__
-from gearspace.core.export import stem
-from gearspace.core.latex_document import escape
+from gearspace.export import stem
+from gearspace.export.latex import escape
 from tests.helpers import EXAMPLES, document, load_json, shaft, speed_sensor, sym, torque
 
 PRESETS = sorted(p.stem for p in EXAMPLES.glob("*.json"))
@@ -38,6 +38,7 @@ def compile_tex(text: str, tmp_path: Path) -> str:
     return (tmp_path / "model.log").read_text(encoding="utf-8", errors="replace")
 
 
+@pytest.mark.tools  # pdfLaTeX
 @pytest.mark.parametrize("preset", PRESETS)
 def test_every_preset_compiles(preset: str, tmp_path: Path) -> None:
     model = gearspace.build_model(EXAMPLES / f"{preset}.json")
@@ -85,6 +86,7 @@ def test_units_and_where() -> None:
     assert r"$z_{ip}$ & 13 & teeth & teeth\_primary of \texttt{gear} \\" in text
 
 
+@pytest.mark.tools  # pdfLaTeX
 def test_text_is_escaped(tmp_path: Path) -> None:
     """Every character LaTeX treats specially, and characters pdfLaTeX does not know, in the name, the description
     and the ids: the document still compiles."""

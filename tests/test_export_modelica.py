@@ -18,8 +18,8 @@ from pymoca.parser import parse
 
 import gearspace
 from gearspace import __version__
-from gearspace.core.export import stem
-from gearspace.core.modelica import KEYWORDS, modelica_identifier
+from gearspace.export import ExportError, NotRepresentable, stem
+from gearspace.export.modelica import KEYWORDS, modelica_identifier
 from tests.helpers import (
     EXAMPLES,
     clutch,
@@ -93,7 +93,8 @@ class Scope:
 
 def connects(cls: ast.Class) -> set[frozenset[str]]:
     def ref(r: ast.ComponentRef) -> str:
-        text = r.name + (f"[{r.indices[0][0].value}]" if r.indices and r.indices[0] and r.indices[0][0] else "")
+        name: str = r.name
+        text = name + (f"[{r.indices[0][0].value}]" if r.indices and r.indices[0] and r.indices[0][0] else "")
         return text + "".join(f".{ref(c)}" for c in r.child)
 
     out = [frozenset({ref(e.left), ref(e.right)}) for e in cls.equations if isinstance(e, ast.ConnectClause)]
@@ -338,6 +339,16 @@ def test_symbols_without_values_are_refused() -> None:
     del doc["components"][0]["inertia"]["value"]
     with pytest.raises(ValueError, match="1 parameter has no value: J_1"):
         gearspace.build_model(doc).export("modelica")
+
+
+def test_an_entry_that_is_not_finite_is_refused() -> None:
+    """A numeric entry past float64 (an inertia of 1e-300 against a damping of 1e15: A = -1e315) has no Modelica
+    literal: NotRepresentable, a ValueError (the document's values make it so), where the script writes -inf."""
+    model = gearspace.build_model(document(shaft("a", 1e-300, 1e15), torque("T", "a"), speed_sensor("n", "a")))
+    with pytest.raises(NotRepresentable, match="not finite; Modelica has no literal for it") as raised:
+        model.export("modelica")
+    assert isinstance(raised.value, ValueError) and isinstance(raised.value, ExportError)
+    assert "[-float('inf')]," in model.export("python-control").text
 
 
 def test_the_command_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

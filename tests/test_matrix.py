@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 import gearspace
-from tests.helpers import EXAMPLES, assert_same, document, gear, parse_symbolic, shaft, sym
+from tests.helpers import EXAMPLES, assert_same, document, gear, parse_symbolic, present, shaft, sym
 
 
 @pytest.mark.parametrize("name", ["paper_fig3", "simple_planetary", "ravigneaux"])
@@ -25,7 +25,7 @@ def test_text_and_numbers_agree_with_sympy(name: str) -> None:
             dense,
         )
         np.testing.assert_allclose(
-            matrix.numeric, np.array(dense.subs(_values(model)).evalf(), dtype=float).reshape(matrix.shape)
+            present(matrix.numeric), np.array(dense.subs(_values(model)).evalf(), dtype=float).reshape(matrix.shape)
         )
 
 

@@ -88,4 +88,4 @@ def test_steps_run_in_order_from_the_document_version() -> None:
 
 def test_non_documents_are_left_to_the_parser() -> None:
     assert migrate_document([1, 2]) == ([1, 2], [])
-    assert [d.code for d in gearspace.validate([1, 2])] == [Code.INVALID_DOCUMENT]
+    assert [d.code for d in gearspace.validate([1, 2])] == [Code.INVALID_DOCUMENT]  # type: ignore[arg-type]

@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 import gearspace
-from tests.helpers import EXAMPLES, assert_same
+from tests.helpers import EXAMPLES, assert_same, present
 
 J1, J2, J3, J4, J5 = sp.symbols("J_1 J_2 J_3 J_4 J_5")
 d1, d2, d3, d4, d5 = sp.symbols("d_1 d_2 d_3 d_4 d_5")
@@ -115,25 +115,25 @@ def test_input_matrix_eq47_with_erratum(model: gearspace.Model) -> None:
 
 
 def test_state_space_eq48_eq49(model: gearspace.Model) -> None:
-    M_q, A_q, B_q = model.M_q.symbolic, model.A_q.symbolic, model.B_q.symbolic
+    M_q, A_q, B_q = present(model.M_q.symbolic), model.A_q.symbolic, model.B_q.symbolic
     assert_same(M_q * model.A.symbolic, A_q)
     assert_same(M_q * model.B.symbolic, B_q)
-    assert_same(model.C.symbolic, model.C_bar.symbolic * model.J_x.symbolic)
+    assert_same(model.C.symbolic, present(model.C_bar.symbolic) * model.J_x.symbolic)
     assert model.D.shape == (3, 3)
-    assert model.D.symbolic.is_zero_matrix
+    assert present(model.D.symbolic).is_zero_matrix
 
 
 def test_numeric_equals_symbolic_at_values(model: gearspace.Model) -> None:
     values = {sp.Symbol(name): value for name, value in model.symbols.items()}
     assert all(v is not None for v in values.values())
     for name, matrix in model.matrices.items():
-        at_values = np.array(matrix.symbolic.subs(values).evalf(), dtype=float).reshape(matrix.shape)
-        np.testing.assert_allclose(matrix.numeric, at_values, rtol=1e-12, atol=1e-12, err_msg=name)
+        at_values = np.array(present(matrix.symbolic).subs(values).evalf(), dtype=np.float64).reshape(matrix.shape)
+        np.testing.assert_allclose(present(matrix.numeric), at_values, rtol=1e-12, atol=1e-12, err_msg=name)
 
 
 def test_numeric_values_by_hand(model: gearspace.Model) -> None:
     # q1 = engine speed: M_q[0,0] = J_1 + J_2 (z_ip/z_is)^2 with J_1 = 0.2, J_2 = 0.02, 13/41 teeth
-    J_1, J_2 = (float(model.symbols[n]) for n in ("J_1", "J_2"))
-    assert model.M_q.numeric[0, 0] == pytest.approx(J_1 + J_2 * (13 / 41) ** 2, rel=1e-15)
+    J_1, J_2 = (float(present(model.symbols[n])) for n in ("J_1", "J_2"))
+    assert present(model.M_q.numeric)[0, 0] == pytest.approx(J_1 + J_2 * (13 / 41) ** 2, rel=1e-15)
     # The torsion rate is w2 - w3 = -(13/41) w1 - (w4 + w5)/2
-    np.testing.assert_allclose(model.A.numeric[3], [-13 / 41, -0.5, -0.5, 0.0], rtol=1e-15)
+    np.testing.assert_allclose(present(model.A.numeric)[3], [-13 / 41, -0.5, -0.5, 0.0], rtol=1e-15)

@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 import gearspace
-from tests.helpers import assert_same, document, ground, planetary, shaft, sym
+from tests.helpers import assert_same, document, ground, planetary, present, shaft, sym
 
 zS, zR = sp.symbols("z_S z_R")
 zP = sp.symbols("z_P1:4")
@@ -58,7 +58,7 @@ def test_table2_three_members_with_a_planet(kind: str, n_p: int) -> None:
             *[shaft(x) for x in shafts],
             planetary(
                 "pg",
-                **connected,  # type: ignore[arg-type]
+                **connected,
                 planets=planet_ports,
                 z_sun=sym("z_S"),
                 z_ring=sym("z_R"),
@@ -236,4 +236,4 @@ def test_ravigneaux_two_ways_give_the_same_model() -> None:
     assert shared_planets.J_f.shape == (3, 5)
     for name in ("M_q", "A_q", "B_q", "A", "B", "C"):
         assert_same(shared_planets[name].symbolic, shared_ring[name].symbolic)
-        assert (shared_planets[name].exact - shared_ring[name].exact).is_zero_matrix
+        assert (present(shared_planets[name].exact) - shared_ring[name].exact).is_zero_matrix

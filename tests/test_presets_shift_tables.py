@@ -16,7 +16,7 @@ import pytest
 
 import gearspace
 from tests.cases import ravigneaux_shared_pinions
-from tests.helpers import EXAMPLES, in_gear, load_json, motion, speed_ratio
+from tests.helpers import EXAMPLES, in_gear, load_json, motion, present, speed_ratio
 from tests.test_transmissions import TEN_SPEED_ELEMENTS, TEN_SPEED_GEARS
 
 F = Fraction
@@ -112,20 +112,20 @@ def presets_with_a_table() -> list[Path]:
 def test_the_presets_with_a_table() -> None:
     assert {p.stem for p in presets_with_a_table()} == {*GEARED, "ths_ii_power_split"}
     for name, (table, _) in GEARED.items():
-        modes = gearspace.load(preset(name)).shift_table.modes
+        modes = present(gearspace.load(preset(name)).shift_table).modes
         assert [m.name for m in modes] == list(table), name
 
 
 @pytest.mark.parametrize(("name", "mode"), table_cases())
 def test_every_mode_is_a_gear_of_the_exact_and_published_ratio(name: str, mode: str) -> None:
     doc = preset(name)
-    table = gearspace.load(doc).shift_table
+    table = present(gearspace.load(doc).shift_table)
     engaged = {m.name: set(m.engaged) for m in table.modes}[mode]
     model = gearspace.build_model(in_gear(doc, engaged), symbolic=False)
     assert model.dof == 1, model.coordinates
     expected, published = GEARED[name][0][mode]
     half_digit = GEARED[name][1]
-    ratio = speed_ratio(model, table.input, table.output)
+    ratio = speed_ratio(model, present(table.input), present(table.output))
     assert ratio == expected
     assert float(ratio) == pytest.approx(published, abs=half_digit)
     assert model.warnings == []
@@ -143,7 +143,7 @@ def test_the_document_state_is_the_first_mode() -> None:
     # the clutches keep their own engaged flags: each geared preset is drawn in its first gear
     for name in GEARED:
         doc = preset(name)
-        first = gearspace.load(doc).shift_table.modes[0]
+        first = present(gearspace.load(doc).shift_table).modes[0]
         engaged = {c["id"] for c in doc["components"] if c["type"] == "clutch" and c["engaged"]}
         if name == "ten_speed_automatic":  # drawn with A, B, D, E: its 1st gear
             assert engaged == {TEN_SPEED_ELEMENTS[x] for x in "ABDE"}
@@ -154,7 +154,7 @@ def test_the_document_state_is_the_first_mode() -> None:
 def test_ravigneaux_built_both_ways_gives_the_same_ratios(mode: str) -> None:
     shared_ring = preset("ravigneaux")
     shared_pinions = ravigneaux_shared_pinions()
-    engaged = {m.name: set(m.engaged) for m in gearspace.load(shared_ring).shift_table.modes}[mode]
+    engaged = {m.name: set(m.engaged) for m in present(gearspace.load(shared_ring).shift_table).modes}[mode]
     ratios = []
     for doc in (shared_ring, shared_pinions):
         model = gearspace.build_model(in_gear(doc, engaged), symbolic=False)
@@ -193,7 +193,7 @@ Z_S2, Z_R2 = 22, 58  # motor speed reduction: sun MG2, carrier held, ring on the
 
 def test_ths_power_split_mode_has_two_degrees_of_freedom_and_the_lever_relation() -> None:
     doc = preset("ths_ii_power_split")
-    table = gearspace.load(doc).shift_table
+    table = present(gearspace.load(doc).shift_table)
     assert (table.input, table.output, table.shafts) == ("engine", "output", ("mg1", "mg2"))
     assert [(m.name, m.engaged) for m in table.modes] == [("Power split", ())]
     model = gearspace.build_model(in_gear(doc, set()), symbolic=False)
@@ -211,7 +211,7 @@ def test_ths_power_split_mode_has_two_degrees_of_freedom_and_the_lever_relation(
         assert w["ring"] == F(55, 54) * F(77, 24) * w["output"]
     # the engine alone at 1 with the vehicle at rest: MG1 at (z_S + z_R)/z_S = 3.6 forward
     at_rest = motion(model, 0)
-    assert (at_rest["engine"], at_rest["output"], at_rest["mg1"]) == (1, 0, F(108, 30))
+    assert (at_rest["engine"], at_rest["output"], at_rest["mg1"]) == (F(1), F(0), F(108, 30))
     # vehicle moving forward with the engine stopped: MG1 backwards, output forward
     ev = motion(model, 1)
     assert ev["engine"] == 0 and ev["output"] == 1 and ev["ring"] > 0 and ev["mg1"] < 0 and ev["mg2"] < 0

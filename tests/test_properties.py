@@ -10,14 +10,17 @@ from typing import Any
 
 import jsonschema
 import numpy as np
+import pytest
 import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gearspace
 from gearspace.core.parse import parse_topology
-from tests.helpers import ROOT
+from tests.helpers import ROOT, present
 from tests.strategies import broken_documents, topologies
+
+pytestmark = pytest.mark.slow  # property-based runs on random drivetrains
 
 SCHEMA = json.loads(Path(ROOT / "shared-schema" / "topology.schema.json").read_text())
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
@@ -39,7 +42,7 @@ def labeled(matrix: gearspace.LabeledMatrix) -> dict[tuple[str, str], sp.Expr]:
 @given(topologies())
 def test_null_space_invariants(doc: dict[str, Any]) -> None:
     model = gearspace.build_model(doc)
-    J_f, J_x = model.J_f.exact, model.J_x.exact
+    J_f, J_x = present(model.J_f.exact), present(model.J_x.exact)
     n_x = len(model.states)
     # J_f J_x = 0, and n_q = n_x - rank(J_f) (eq. 7)
     assert (J_f * J_x).is_zero_matrix
@@ -58,24 +61,30 @@ def test_null_space_invariants(doc: dict[str, Any]) -> None:
 @given(topologies())
 def test_state_space_equations(doc: dict[str, Any]) -> None:
     model = gearspace.build_model(doc)
-    M_q, A_q, B_q, J_x = model.M_q.exact, model.A_q.exact, model.B_q.exact, model.J_x.exact
-    assert M_q == J_x.T * model.M_bar.exact * J_x
-    assert A_q == J_x.T * model.A_bar.exact * J_x
-    assert B_q == J_x.T * model.B_bar.exact
-    assert M_q * model.A.exact == A_q
-    assert M_q * model.B.exact == B_q
-    assert model.C.exact == model.C_bar.exact * J_x
-    assert model.D.exact.is_zero_matrix
+    names = ("M_q", "A_q", "B_q", "J_x", "M_bar", "A_bar", "B_bar", "A", "B", "C", "C_bar", "D")
+    exact = {name: present(model[name].exact) for name in names}
+    M_q, A_q, B_q, J_x = exact["M_q"], exact["A_q"], exact["B_q"], exact["J_x"]
+    assert M_q == J_x.T * exact["M_bar"] * J_x
+    assert A_q == J_x.T * exact["A_bar"] * J_x
+    assert B_q == J_x.T * exact["B_bar"]
+    assert M_q * exact["A"] == A_q
+    assert M_q * exact["B"] == B_q
+    assert exact["C"] == exact["C_bar"] * J_x
+    assert exact["D"].is_zero_matrix
     # The mass matrix is symmetric positive definite
     assert M_q == M_q.T
     if model.dof:
-        assert np.all(np.linalg.eigvalsh(model.M_q.numeric) > 0)
+        assert np.all(np.linalg.eigvalsh(present(model.M_q.numeric)) > 0)
 
 
 def energy_weight(model: gearspace.Model) -> np.ndarray:
     """W with E = q^T W q / 2: M_q for speeds, stiffness k for each torsion coordinate."""
-    W = model.M_q.numeric.copy()
-    stiffness = {c.id: float(c.stiffness.value) for c in model.topology.components if c.type == "flexible_shaft"}
+    W = present(model.M_q.numeric).copy()
+    stiffness = {
+        c.id: float(present(c.stiffness.value))
+        for c in model.topology.components
+        if isinstance(c, gearspace.FlexibleShaft)
+    }
     for k, q in enumerate(model.coordinates):
         if q in stiffness:
             W[k, k] = stiffness[q]
@@ -89,16 +98,21 @@ def test_energy_is_dissipated_never_created(doc: dict[str, Any]) -> None:
     if not model.dof:
         return
     W = energy_weight(model)
-    rate = W @ model.A.numeric
+    rate = W @ present(model.A.numeric)
     symmetric = rate + rate.T  # dE/dt = q^T (W A + A^T W) q / 2 with u = 0
     assert np.max(np.linalg.eigvalsh(symmetric)) <= 1e-9 * max(1.0, np.abs(symmetric).max())
     # Power of the inputs: q^T W B u is the speed of the shaft a torque acts on, times the torque.
-    power = (W @ model.B.numeric).T  # rows: inputs, cols: coordinates
-    speed_of = dict(zip([s.id for s in model.states], model.J_x.numeric))
+    power = (W @ present(model.B.numeric)).T  # rows: inputs, cols: coordinates
+    speed_of = dict(zip([s.id for s in model.states], present(model.J_x.numeric)))
     for u, inp in enumerate(model.inputs):
         component = model.topology.by_id(inp.id)
         # a torque input acts on its shaft; a slipping clutch +1 on a, -1 on b
-        expected = speed_of[component.shaft] if inp.kind == "torque" else speed_of[component.a] - speed_of[component.b]
+        if inp.kind == "torque":
+            assert isinstance(component, gearspace.TorqueInput)
+            expected = speed_of[component.shaft]
+        else:
+            assert isinstance(component, gearspace.Clutch)
+            expected = speed_of[component.a] - speed_of[component.b]
         np.testing.assert_allclose(power[u], expected, atol=1e-9)
 
 
@@ -108,7 +122,7 @@ def test_energy_is_conserved_without_damping(doc: dict[str, Any]) -> None:
     model = gearspace.build_model(doc)
     if not model.dof:
         return
-    rate = energy_weight(model) @ model.A.numeric
+    rate = energy_weight(model) @ present(model.A.numeric)
     np.testing.assert_allclose(rate + rate.T, 0, atol=1e-9)
 
 
@@ -120,16 +134,16 @@ def test_numeric_equals_symbolic_at_values(doc: dict[str, Any]) -> None:
     for name, matrix in model.matrices.items():
         if 0 in matrix.shape:
             continue
-        at_values = matrix.symbolic.subs(values)
+        at_values = present(matrix.symbolic).subs(values)
         assert at_values == matrix.exact, name
 
 
 def transfer(model: gearspace.Model, s: complex) -> dict[tuple[str, str], complex]:
     """G(s) = C (sI - A)^-1 B + D keyed by (output, input): independent of the coordinates."""
     if not model.dof:
-        G = model.D.numeric.astype(complex)
+        G = present(model.D.numeric).astype(complex)
     else:
-        A, B, C = model.A.numeric, model.B.numeric, model.C.numeric
+        A, B, C = present(model.A.numeric), present(model.B.numeric), present(model.C.numeric)
         G = C @ np.linalg.solve(s * np.eye(model.dof) - A, B)
     return {(y.id, u.id): G[i, j] for i, y in enumerate(model.outputs) for j, u in enumerate(model.inputs)}
 

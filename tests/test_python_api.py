@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 import gearspace
 from gearspace.core.component_table import COMPONENTS
 from gearspace.core.parse import exact, is_number
-from tests.helpers import EXAMPLES, gear, shaft, torque
+from tests.helpers import EXAMPLES, gear, present, shaft, torque
 from tests.strategies import topologies
 
 PAPER = EXAMPLES / "paper_fig3.json"
@@ -154,7 +154,8 @@ def _numpy_doc(doc: dict[str, Any], kinds: list[str]) -> dict[str, Any]:
                 return fractions.Fraction(integer)
             if kind == "float32":
                 return np.float32(integer)
-            small = {"int8": np.int8, "uint16": np.uint16, "int32": np.int32}.get(kind, np.int64)
+            sizes: dict[str, type[np.integer[Any]]] = {"int8": np.int8, "uint16": np.uint16, "int32": np.int32}
+            small = sizes.get(kind, np.int64)
             info = np.iinfo(small)
             return (small if info.min <= integer <= info.max else np.int64)(integer)
         if kind == "fraction":
@@ -195,6 +196,7 @@ def _outcome(doc: dict[str, Any], symbolic: bool) -> Any:
 kinds = st.lists(st.sampled_from(["int64", "int8", "uint16", "int32", "float32", "float64", "fraction"]), min_size=1)
 
 
+@pytest.mark.slow  # property-based
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(topologies(), kinds)
 def test_numpy_numbers_give_the_same_model(doc: dict[str, Any], chosen: list[str]) -> None:
@@ -282,7 +284,7 @@ def test_fraction_is_exact_and_engaged_takes_numpy_bool() -> None:
     }
     model = gearspace.build_model(doc)
     assert model.symbols["J"] == sp.Rational(1, 3)
-    assert model.M_q.exact[0, 0] == sp.Rational(4, 3)  # J + 1, exactly
+    assert present(model.M_q.exact)[0, 0] == sp.Rational(4, 3)  # J + 1, exactly
     document = model.topology.to_document()
     assert document["layout"] == {"a": {"x": 1.5, "y": 2}}
     assert [type(v) for v in document["layout"]["a"].values()] == [float, int]
@@ -299,10 +301,10 @@ def test_numeric_is_read_only_and_stays_the_same() -> None:
     before = numeric.copy()
     with pytest.raises(ValueError, match="read-only"):
         numeric[0, 0] = 1.0
-    assert np.array_equal(model.A.numeric, before)
+    assert np.array_equal(present(model.A.numeric), before)
     copied = numeric.copy()
     copied[0, 0] = 1.0  # a copy is the user's to change
-    assert np.array_equal(model.A.numeric, before)
+    assert np.array_equal(present(model.A.numeric), before)
 
 
 def test_array_protocol() -> None:
@@ -324,7 +326,7 @@ def test_array_protocol() -> None:
 
 def test_entry_by_labels() -> None:
     model = gearspace.build_model(PAPER)
-    assert model.A.entry("w1", "fs") == model.A.symbolic[0, 3]
+    assert model.A.entry("w1", "fs") == present(model.A.symbolic)[0, 3]
     assert model.J_x.entry("w4", "w1") == 0
     with pytest.raises(KeyError, match="A has no row 'nope'; its rows: w1, w4, w5, fs"):
         model.A.entry("nope", "w1")
@@ -421,7 +423,15 @@ def test_public_names_are_exported() -> None:
     for name in [*PUBLIC_CLASSES, "build_model", "validate", "load", "migrate", "MATRIX_NAMES", "Code", "Severity"]:
         assert name in gearspace.__all__, name
         assert getattr(gearspace, name) is getattr(gearspace.core, name)
-    assert sorted(gearspace.__all__) == sorted(gearspace.core.__all__)
+    # The engine's names, the transmission analysis's (gearspace.transmission, above the engine) and the examples.
+    analysis = ["GearResult", "Quantity", "ShiftTableAnalysis", "SpeedRelation", "Step", "analyze_shift_table"]
+    first_names = ["ModeAnalysis", "ModeResult", "analyze_modes"]
+    for name in analysis + first_names:
+        assert getattr(gearspace, name) is getattr(gearspace.transmission, name), name
+    assert gearspace.with_engagement is gearspace.transmission.with_engagement
+    assert sorted(gearspace.__all__) == sorted(
+        [*gearspace.core.__all__, *analysis, *first_names, "example", "examples"]
+    )
     namespace: dict[str, Any] = {}
     exec("from gearspace import *", namespace)
     assert set(gearspace.__all__) <= set(namespace)

@@ -7,6 +7,7 @@ import importlib
 import json
 import pkgutil
 import re
+from pathlib import Path
 from types import ModuleType
 from typing import Any
 
@@ -15,15 +16,19 @@ import pytest
 import gearspace
 import gearspace.analysis
 import gearspace.core
-from tests.helpers import ROOT
+import gearspace.export
+from tests.helpers import ROOT, present
 
 DOCTEST_FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
-# The engine's modules and the package (the examples name files relative to the repository root);
-# the service's modules (gearspace.api) have no examples.
+# The engine's modules and the package; the service's modules (gearspace.api) have no examples. The examples load
+# the presets with gearspace.example(...), never a path into the checkout: they run from an empty directory.
 DOCUMENTED_MODULES = (
-    ["gearspace", "gearspace.analysis"]
-    + [f"gearspace.core.{m.name}" for m in pkgutil.iter_modules(gearspace.core.__path__)]
+    ["gearspace", "gearspace.analysis", "gearspace.export", "gearspace.data"]
+    + [m.name for m in pkgutil.walk_packages(gearspace.core.__path__, "gearspace.core.")]  # and gearspace.core.parse.*
+    + [f"gearspace.export.{m.name}" for m in pkgutil.iter_modules(gearspace.export.__path__)]
     + [f"gearspace.analysis.{m.name}" for m in pkgutil.iter_modules(gearspace.analysis.__path__)]
+    + ["gearspace.transmission"]
+    + [f"gearspace.transmission.{m.name}" for m in pkgutil.iter_modules(gearspace.transmission.__path__)]
 )
 
 
@@ -65,7 +70,7 @@ def test_readme_document_example_is_valid() -> None:
 def test_readme_python_example() -> None:
     model = gearspace.build_model(ROOT / "shared-schema" / "examples" / "paper_fig3.json")
     assert model.coordinates == ("w1", "w4", "w5", "fs")
-    assert model["J_x"].latex.startswith(r"\left[")
+    assert present(model["J_x"].latex).startswith(r"\left[")
     assert set(model.to_dict()["matrices"]) == set(gearspace.MATRIX_NAMES)
 
 
@@ -86,8 +91,8 @@ def test_readme_python_blocks_run(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.mark.parametrize("name", DOCUMENTED_MODULES)
-def test_docstring_examples(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.chdir(ROOT)
+def test_docstring_examples(name: str, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.chdir(tmp_path)  # outside the checkout: a path like "shared-schema/..." would not be found
     module: ModuleType = importlib.import_module(name)
     finder = doctest.DocTestFinder(exclude_empty=True)
     for test in finder.find(module, name):
@@ -100,9 +105,9 @@ def test_public_api_has_examples() -> None:
     tested = {t.name for name in DOCUMENTED_MODULES for t in finder.find(importlib.import_module(name), name)}
     for expected in (
         "gearspace",
-        "gearspace.core.model.build_model",
-        "gearspace.core.model.validate",
-        "gearspace.core.model.load",
+        "gearspace.core.build.build_model",
+        "gearspace.core.build.validate",
+        "gearspace.core.build.load",
         "gearspace.core.migrate.migrate",
         "gearspace.core.model.Model",
         "gearspace.core.matrix.LabeledMatrix",

@@ -16,11 +16,12 @@ import sympy as sp
 
 import gearspace
 from tests.cases import chain, eight_speed_all_slipping, example
+from tests.helpers import present
 from tests.reference import STEP_TWO, reference, step_one
 
 
 def same(a: sp.MatrixBase, b: sp.MatrixBase) -> bool:
-    return a.shape == b.shape and (sp.Matrix(a) - sp.Matrix(b)).applyfunc(sp.cancel).is_zero_matrix
+    return bool(a.shape == b.shape and (sp.Matrix(a) - sp.Matrix(b)).applyfunc(sp.cancel).is_zero_matrix)
 
 
 def mismatches(model: gearspace.Model, *, exact: bool) -> dict[str, tuple[Any, Any]]:
@@ -44,7 +45,12 @@ SYMBOLIC_CASES = {
 }
 
 
-@pytest.mark.parametrize("name", SYMBOLIC_CASES)
+SLOW_SYMBOLIC_CASES = {"eight_speed_automatic"}  # tens of seconds of naive sympy: `make quick` leaves it out
+
+
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW_SYMBOLIC_CASES else n for n in SYMBOLIC_CASES]
+)
 def test_symbolic_step_two_matches_reference(name: str) -> None:
     model = gearspace.build_model(SYMBOLIC_CASES[name](), numeric=False)
     assert mismatches(model, exact=False) == {}
@@ -69,6 +75,7 @@ def test_eight_speed_all_slipping_exact_matches_reference() -> None:
     assert mismatches(model, exact=True) == {}
 
 
+@pytest.mark.slow  # the 8-speed all slipping against the naive reference
 def test_eight_speed_all_slipping_symbolic_matches_reference_at_random_points() -> None:
     # The naive reference does not finish on this case symbolically (its rref alone takes ~35 s,
     # its inverse of the 4 x 4 M_q many minutes), so compare at random rational parameter
@@ -82,7 +89,7 @@ def test_eight_speed_all_slipping_symbolic_matches_reference_at_random_points() 
     point = {s: sp.Rational(rng.randint(1, 997), rng.randint(1, 97)) for s in symbols}
     expected = reference(**{name: m.xreplace(point) for name, m in inputs.items()})
     for name in STEP_TWO:
-        actual = model.matrices[name].symbolic.xreplace(point)
+        actual = present(model.matrices[name].symbolic).xreplace(point)
         assert same(actual, expected[name]), f"{name} at {point}"
 
 

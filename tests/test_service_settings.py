@@ -48,3 +48,17 @@ def test_worker_memory_and_response_limit_from_the_environment(monkeypatch: pyte
     monkeypatch.setenv("GEARSPACE_WORKER_MEMORY_MB", "1")
     with pytest.raises(ValueError, match="worker_memory_mb"):
         Settings()
+
+
+def test_schema_dir_defaults_to_the_package_data() -> None:
+    """The presets and the schema come from the package itself (gearspace/data/), not from a checkout."""
+    import gearspace
+    from gearspace.api.presets import Presets
+    from gearspace.data import SCHEMA_DIR
+
+    s = Settings()
+    assert s.schema_dir == SCHEMA_DIR
+    presets = Presets(s.schema_dir)
+    assert list(presets.documents) == gearspace.examples() and "eight_speed_automatic" in presets.documents
+    assert presets.documents["paper_fig3"] == gearspace.example("paper_fig3")
+    assert presets.schema["$schema"].startswith("https://json-schema.org/")

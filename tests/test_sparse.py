@@ -14,8 +14,9 @@ from hypothesis import HealthCheck, given, settings
 
 import gearspace
 from gearspace.core.matrix import SPARSE_ABOVE
+from gearspace.core.printing import SymbolicForm
 from tests.cases import chain
-from tests.helpers import EXAMPLES, load_json
+from tests.helpers import EXAMPLES, load_json, present
 from tests.strategies import topologies
 
 EXAMPLE_NAMES = sorted(p.stem for p in EXAMPLES.glob("*.json"))
@@ -29,7 +30,7 @@ def dense_of(sparse: dict[str, Any], zero: Any) -> list[list[Any]]:
     return grid
 
 
-def check_model(model: gearspace.Model, form: str = "compact") -> None:
+def check_model(model: gearspace.Model, form: SymbolicForm = "compact") -> None:
     """Every matrix: sparse == dense (numbers, exact values, text), zeros absent, row-major order, labels."""
     dense = model.to_dict(form, "dense")
     sparse = model.to_dict(form, "sparse")
@@ -52,16 +53,16 @@ def check_model(model: gearspace.Model, form: str = "compact") -> None:
             assert s["numeric"]["shape"] == list(matrix.shape)
             positions = [(i, j) for i, j, _ in s["numeric"]["entries"]]
             assert positions == sorted(set(positions)), name  # row by row, each position once
-            exact = matrix.exact
+            exact = present(matrix.exact)
             assert all(exact[i, j] != 0 for i, j in positions), name  # zero entries absent
             assert len(positions) == sum(1 for v in exact if v != 0), name  # every nonzero present
             assert dense_of(s["numeric"], 0.0) == d["numeric"], name
             # the exact rationals, and scipy's array, at the same positions
-            assert [(i, j, v) for i, j, v in matrix.entries()] == [(i, j, exact[i, j]) for i, j in positions]
+            assert [(i, j, v) for i, j, v in present(matrix.entries())] == [(i, j, exact[i, j]) for i, j in positions]
             array = matrix.sparse
             assert isinstance(array, scipy.sparse.csr_array) and array.shape == matrix.shape
             assert array.nnz == len(positions) and array.dtype == np.float64
-            assert np.array_equal(array.toarray(), matrix.numeric), name
+            assert np.array_equal(array.toarray(), present(matrix.numeric)), name
         if d["symbolic"] is None:
             assert s["symbolic"] is None and matrix.entries("symbolic") is None
         else:
@@ -71,7 +72,7 @@ def check_model(model: gearspace.Model, form: str = "compact") -> None:
             assert [(i, j) for i, j, _ in texts] == sorted({(i, j) for i, j, _ in texts}), name
             # the same texts at the same positions as the dense form, and "0" everywhere else
             assert dense_of(s["symbolic"], "0") == d["symbolic"], name
-            assert [list(e) for e in matrix.entries("symbolic", form)] == texts
+            assert [list(e) for e in present(matrix.entries("symbolic", form))] == texts
 
 
 @pytest.mark.parametrize("name", EXAMPLE_NAMES)
@@ -81,6 +82,7 @@ def test_sparse_equals_dense_for_every_shipped_example(name: str) -> None:
     check_model(model, "expanded")
 
 
+@pytest.mark.slow  # property-based
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(topologies())
 def test_sparse_equals_dense_for_random_numeric_documents(doc: dict[str, Any]) -> None:
@@ -106,12 +108,12 @@ def test_sparse_entries_by_hand() -> None:
     # the differential carrier w3 (row 4) turns at the mean of the wheel speeds w4, w5 (columns 1, 2)
     row4 = [e for e in J_x["symbolic"]["entries"] if e[0] == 4]
     assert row4 == [[4, 1, "z_pR/(z_pR + z_pS)"], [4, 2, "z_pS/(z_pR + z_pS)"]]
-    assert [e for e in model.J_x.entries() if e[0] == 3] == [(3, 0, sympy.Rational(-13, 41))]
+    assert [e for e in present(model.J_x.entries()) if e[0] == 3] == [(3, 0, sympy.Rational(-13, 41))]
     # the array is a new one on every access: changing it does not change the model
     array = model.J_x.sparse
     assert array is not None
     array[0, 0] = 5.0
-    assert model.J_x.sparse[0, 0] == 1.0 and model.J_x.numeric[0, 0] == 1.0
+    assert present(model.J_x.sparse)[0, 0] == 1.0 and present(model.J_x.numeric)[0, 0] == 1.0
 
 
 def test_auto_is_sparse_above_the_threshold() -> None:
@@ -131,11 +133,11 @@ def test_auto_is_sparse_above_the_threshold() -> None:
 def test_an_invalid_format_is_a_value_error() -> None:
     model = gearspace.build_model(load_json(EXAMPLES / "paper_fig3.json"))
     with pytest.raises(ValueError, match="format must be one of dense, sparse, auto"):
-        model.to_dict(format="coo")
+        model.to_dict(format="coo")  # type: ignore[arg-type]  # the wrong value on purpose
     with pytest.raises(ValueError, match="format must be one of"):
-        model.A.to_dict(format="csr")
+        model.A.to_dict(format="csr")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="kind must be one of"):
-        model.A.entries("float")
+        model.A.entries("float")  # type: ignore[arg-type]
 
 
 def test_a_1000_shaft_chain_answers_small_and_linear_in_the_nonzeros() -> None:

@@ -22,6 +22,7 @@ from tests.helpers import (
     evaluate_answer,
     gear,
     parse_symbolic,
+    present,
     shaft,
     substituted_answer,
     sym,
@@ -115,7 +116,7 @@ def test_compact_paper_example_is_eqs_45_to_47() -> None:
     determinant = parse_symbolic(answer["definitions"][1]["determinant"], names | {"Delta_2"})
     assert_same(
         sp.Matrix([[determinant.subs(sp.Symbol("Delta_2"), delta_2)]]),
-        sp.Matrix([[model.M_q.symbolic[1:3, 1:3].det()]]),
+        sp.Matrix([[present(model.M_q.symbolic)[1:3, 1:3].det()]]),
     )
 
 
@@ -124,6 +125,7 @@ def eight_speed() -> gearspace.Model:
     return gearspace.build_model(eight_speed_all_slipping())
 
 
+@pytest.mark.slow  # the larger presets, symbolic
 def test_eight_speed_all_slipping_compact_form(eight_speed: gearspace.Model) -> None:
     """One determinant named for the 4-DOF cluster, written once; the answer is small and every
     entry of A and B refers to it."""
@@ -140,6 +142,7 @@ def test_eight_speed_all_slipping_compact_form(eight_speed: gearspace.Model) -> 
     assert len(json.dumps(eight_speed.to_dict(symbolic_form="expanded"))) > 10 * len(text)
 
 
+@pytest.mark.slow  # the larger presets, symbolic
 def test_eight_speed_forms_agree_at_random_points(eight_speed: gearspace.Model) -> None:
     """Compact (grouped, over Delta_1) and expanded text are separate printings of the same
     rational functions: they agree at random rational points, and at the document's values
@@ -159,6 +162,7 @@ def test_eight_speed_forms_agree_at_random_points(eight_speed: gearspace.Model) 
                 ].exact.tolist(), name  # type: ignore[union-attr]
 
 
+@pytest.mark.slow  # the larger presets, symbolic
 def test_ten_speed_all_slipping_both_forms() -> None:
     """The largest preset with every shift element slipping: one 5-DOF cluster named once, and both
     forms exact at the values and equal at a random point."""
@@ -179,6 +183,7 @@ def test_ten_speed_all_slipping_both_forms() -> None:
 symbolic_settings = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
+@pytest.mark.slow  # property-based
 @symbolic_settings
 @given(topologies(symbolic=True, max_shafts=5))
 def test_every_form_is_exact_on_random_topologies(doc: dict[str, Any]) -> None:
@@ -204,7 +209,7 @@ def test_definition_names_avoid_parameter_symbols() -> None:
     assert definition["name"] not in model.symbols and definition["name"].startswith("Delta")
     assert definition["latex"] != r"\Delta_{1}"
     parsed = substituted_answer(answer, set(model.symbols))
-    assert_same(parsed["A"], model.A.symbolic)  # type: ignore[arg-type]
+    assert_same(parsed["A"], model.A.symbolic)
 
 
 @pytest.mark.parametrize("name", SHIPPED)

@@ -10,7 +10,7 @@ import pytest
 
 import gearspace
 from tests.cases import EIGHT_SPEED_GEARS, SHIFT_ELEMENTS, ten_speed_all_slipping
-from tests.helpers import EXAMPLES, in_gear, load_json, speed_ratio
+from tests.helpers import EXAMPLES, in_gear, load_json, present, speed_ratio
 
 
 @pytest.mark.parametrize("gear", EIGHT_SPEED_GEARS)
@@ -100,7 +100,7 @@ def test_ten_speed_unused_combinations() -> None:
         assert model.dof == 1
         assert model.coordinates == ("output",)
         states = [s.id for s in model.states]
-        assert model.J_x.exact[states.index("input"), 0] == 0
+        assert present(model.J_x.exact)[states.index("input"), 0] == 0
 
 
 def test_ten_speed_document_is_in_first_gear() -> None:

@@ -4,7 +4,7 @@ Read a topology document (a dict, or the path of a JSON file), get its state-spa
 ``q' = A q + B u, y = C q + D u`` symbolically (sympy) and numerically (numpy):
 
 >>> import gearspace
->>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+>>> model = gearspace.build_model(gearspace.example("paper_fig3"))
 >>> model.coordinates
 ('w1', 'w4', 'w5', 'fs')
 >>> model.A
@@ -27,6 +27,8 @@ invalid topology:
   negative_parameter: The inertia of 's' is -1: it cannot be negative.
 """
 
+# The file formats: importing them registers Model.export and Model.to_control in the engine (core/exporters.py).
+from . import export  # noqa: F401
 from .core import (
     MATRIX_NAMES,
     SCHEMA_VERSION,
@@ -38,35 +40,41 @@ from .core import (
     Ground,
     Input,
     LabeledMatrix,
-    ModeAnalysis,
     Model,
-    ModeResult,
     Output,
     Parameter,
     PlanetaryGear,
-    Quantity,
     RigidShaft,
     Severity,
     ShiftMode,
     ShiftTable,
-    SpeedRelation,
     SpeedSensor,
     SpurGear,
     State,
-    Step,
     Topology,
     TopologyError,
     TorqueInput,
     TorsionSensor,
-    analyze_modes,
     build_model,
     load,
     migrate,
     validate,
     with_engagement,
 )
+from .data import example, examples  # the example documents, shipped inside the package (gearspace/data/)
+from .transmission import (  # the shift-table analysis; Mode* and analyze_modes are its first names, kept
+    GearResult,
+    ModeAnalysis,
+    ModeResult,
+    Quantity,
+    ShiftTableAnalysis,
+    SpeedRelation,
+    Step,
+    analyze_modes,
+    analyze_shift_table,
+)
+from .version import __version__ as __version__  # the one version number (gearspace/version.py)
 
-__version__ = "0.1.0"
 __all__ = [
     "MATRIX_NAMES",
     "SCHEMA_VERSION",
@@ -75,6 +83,7 @@ __all__ = [
     "Component",
     "Diagnostic",
     "FlexibleShaft",
+    "GearResult",
     "Ground",
     "Input",
     "LabeledMatrix",
@@ -89,6 +98,7 @@ __all__ = [
     "Severity",
     "ShiftMode",
     "ShiftTable",
+    "ShiftTableAnalysis",
     "SpeedRelation",
     "SpeedSensor",
     "SpurGear",
@@ -99,7 +109,10 @@ __all__ = [
     "TorqueInput",
     "TorsionSensor",
     "analyze_modes",
+    "analyze_shift_table",
     "build_model",
+    "example",
+    "examples",
     "load",
     "migrate",
     "validate",

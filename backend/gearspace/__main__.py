@@ -1,5 +1,9 @@
-"""Command line: ``gearspace validate FILE``, ``gearspace model FILE``, ``gearspace modes FILE``,
-``gearspace export FILE --format F`` and ``gearspace serve``."""
+"""The command line, ``gearspace`` (or ``python -m gearspace``).
+
+``gearspace validate FILE``, ``gearspace model FILE``, ``gearspace shift-table FILE`` (its first name, ``gearspace
+modes FILE``, kept), ``gearspace export FILE --format F``, ``gearspace openapi`` and ``gearspace serve``;
+``gearspace --help`` says what each does.
+"""
 
 from __future__ import annotations
 
@@ -13,9 +17,9 @@ import numpy as np
 import sympy
 from sympy.parsing.sympy_parser import parse_expr
 
-from . import MATRIX_NAMES, TopologyError, analyze_modes, build_model, validate
-from .core.export import EXPORT_FORMATS
+from . import MATRIX_NAMES, TopologyError, analyze_shift_table, build_model, validate
 from .core.printing import SymbolicForm
+from .export import EXPORT_FORMATS, ExportError
 
 
 def _print_diagnostics(diagnostics: Sequence[object]) -> None:
@@ -76,35 +80,38 @@ def _model(args: argparse.Namespace) -> int:
     return 0
 
 
-def _modes(args: argparse.Namespace) -> int:
+def _shift_table(args: argparse.Namespace) -> int:
     try:
-        analysis = analyze_modes(args.file, input=args.input, output=args.output, enumerate=args.enumerate)
+        analysis = analyze_shift_table(args.file, input=args.input, output=args.output, enumerate=args.enumerate)
     except TopologyError as exc:
         _print_diagnostics(exc.diagnostics)
         return 1
     if args.json:
-        json.dump(analysis.to_dict(), sys.stdout, indent=1)
+        data = analysis.to_dict()
+        if args.rows_key != "gears":  # `gearspace modes --json`: the first shape, the rows under "modes"
+            data = {(args.rows_key if key == "gears" else key): value for key, value in data.items()}
+        json.dump(data, sys.stdout, indent=1)
         print()
         return 0
     elements = analysis.shift_elements
-    step_to = {s.from_mode: s for s in analysis.steps}
+    step_to = {s.from_gear: s for s in analysis.steps}
     print(f"input {analysis.input}, output {analysis.output}; shift elements: {', '.join(elements) or '(none)'}")
     letters = [str(k + 1) for k in range(len(elements))]
-    width = max([4, *(len(m.name) for m in analysis.modes)])
-    print(f"{'mode':<{width}}  {' '.join(f'{x:>2}' for x in letters)}  dof  {'status':<9}  {'ratio':>9}  step")
-    for mode in analysis.modes:
-        dots = " ".join(f"{'●' if e in mode.engaged else '·':>2}" for e in elements)
-        ratio = f"{mode.ratio.value:9.4f}" if mode.ratio is not None and mode.ratio.value is not None else f"{'-':>9}"
-        step = step_to.get(mode.name)
+    width = max([4, *(len(g.name) for g in analysis.gears)])
+    print(f"{'gear':<{width}}  {' '.join(f'{x:>2}' for x in letters)}  dof  {'status':<9}  {'ratio':>9}  step")
+    for gear in analysis.gears:
+        dots = " ".join(f"{'●' if e in gear.engaged else '·':>2}" for e in elements)
+        ratio = f"{gear.ratio.value:9.4f}" if gear.ratio is not None and gear.ratio.value is not None else f"{'-':>9}"
+        step = step_to.get(gear.name)
         shift = ""
         if step is not None and step.step.value is not None:
-            shift = f"{step.step.value:.3f} to {step.to_mode}" + (" (single-element)" if step.single_element else "")
-        print(f"{mode.name:<{width}}  {dots}  {mode.dof:>3}  {mode.status:<9}  {ratio}  {shift}")
+            shift = f"{step.step.value:.3f} to {step.to_gear}" + (" (single-element)" if step.single_element else "")
+        print(f"{gear.name:<{width}}  {dots}  {gear.dof:>3}  {gear.status:<9}  {ratio}  {shift}")
     print("columns: " + ", ".join(f"{x} = {e}" for x, e in zip(letters, elements, strict=True)))
     if analysis.spread is not None and analysis.spread.value is not None:
         print(f"spread {analysis.spread.value:.3f}")
-    for mode in analysis.modes:
-        _print_diagnostics(mode.warnings)
+    for gear in analysis.gears:
+        _print_diagnostics(gear.warnings)
     return 0
 
 
@@ -119,7 +126,7 @@ def _export(args: argparse.Namespace) -> int:
         return 1
     try:
         out = model.export(args.format)
-    except (ValueError, RuntimeError) as exc:  # RuntimeError: an FMU without a C compiler
+    except (ValueError, ExportError) as exc:  # ExportError: e.g. an FMU without a C compiler
         print(f"error: {exc}", file=sys.stderr)
         return 1
     if out.binary:
@@ -164,6 +171,18 @@ def _serve(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program's name; None: ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status: 0, or 1 when the command failed (the document has errors, the export cannot be written).
+    """
     parser = argparse.ArgumentParser(
         prog="gearspace", description="From a drivetrain topology to its state-space model."
     )
@@ -182,13 +201,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--expanded", action="store_true", help="symbolic entries written out (default: compact, over Delta_k)"
     )
     show.set_defaults(run=_model)
-    modes = sub.add_parser("modes", help="analyze the transmission's modes (the document's shift table)")
-    modes.add_argument("file")
-    modes.add_argument("--input", help="the input shaft (default: the shift table's)")
-    modes.add_argument("--output", help="the output shaft (default: the shift table's)")
-    modes.add_argument("--enumerate", action="store_true", help="every combination of engaged clutches")
-    modes.add_argument("--json", action="store_true", help="print the whole analysis as JSON")
-    modes.set_defaults(run=_modes)
+    about = "analyze the transmission's gears (the document's shift table): ratios, steps, torques"
+    shift_table = sub.add_parser("shift-table", help=about, description=about[0].upper() + about[1:] + ".")
+    first_name = (
+        'the first name of shift-table, kept: the same analysis; its --json has the rows under "modes" '
+        '(shift-table --json: "gears")'
+    )
+    old_name = sub.add_parser("modes", help=first_name, description=first_name[0].upper() + first_name[1:] + ".")
+    for command, rows_key in ((shift_table, "gears"), (old_name, "modes")):
+        command.add_argument("file")
+        command.add_argument("--input", help="the input shaft (default: the shift table's)")
+        command.add_argument("--output", help="the output shaft (default: the shift table's)")
+        command.add_argument("--enumerate", action="store_true", help="every combination of engaged clutches")
+        command.add_argument(
+            "--json", action="store_true", help=f'print the whole analysis as JSON (the gears under "{rows_key}")'
+        )
+        command.set_defaults(run=_shift_table, rows_key=rows_key)
     exporting = sub.add_parser(
         "export", help="write the model for python-control, MATLAB/GNU Octave, as JSON, an FMU, Modelica or LaTeX"
     )

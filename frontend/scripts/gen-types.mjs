@@ -9,7 +9,7 @@
 // ports and the shaft kind each takes, parameters with kind, unit, default and display name,
 // display names, palette groups, the limits of ids, symbols and numbers, and the fields that
 // do not change the model. It is read from the schema's standard keywords and its x-gearspace-*
-// annotations by the same rules as the engine's backend/gearspace/core/_gen_table.py (which writes
+// annotations by the same rules as the engine's tools/gen_component_table.py (which writes
 // backend/gearspace/core/component_table.py); tests/test_component_table.py checks that both
 // generated tables are the same.
 //
@@ -54,7 +54,7 @@ export function wrapperSchema(schema) {
   return copy;
 }
 
-// ---- the component table (the same rules as backend/gearspace/core/_gen_table.py) ----------
+// ---- the component table (the same rules as tools/gen_component_table.py) ----------
 
 /** A subschema with its local $ref (one level) merged in: the node's own keywords win. */
 function resolveRef(schema, node) {

@@ -8,7 +8,7 @@ import { AppShell, PaletteSplitter, SidePanel } from './components/Panels';
 import { PriorityPanel } from './components/PriorityPanel';
 import { ProblemsPanel } from './components/ProblemsPanel';
 import { ReplaceDialog } from './components/ReplaceDialog';
-import { ResultsPanel } from './components/ResultsPanel';
+import { ResultsPanel } from './components/results/ResultsPanel';
 import { Toolbar } from './components/Toolbar';
 import { editorStore } from './store/hooks';
 

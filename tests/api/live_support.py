@@ -43,7 +43,7 @@ def slow_chain(n: int) -> dict[str, Any]:
 
 
 def paper() -> dict[str, Any]:
-    doc = json.loads((EXAMPLES / "paper_fig3.json").read_text(encoding="utf-8"))
+    doc: dict[str, Any] = json.loads((EXAMPLES / "paper_fig3.json").read_text(encoding="utf-8"))
     w1 = next(c for c in doc["components"] if c["id"] == "w1")
     w1["inertia"]["value"] = 0.2 + next(_unique) * 1e-6
     return doc

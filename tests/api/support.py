@@ -14,6 +14,7 @@ from typing import Any
 
 import httpx
 
+import gearspace
 from gearspace.api import Settings, create_app
 from tests.cases import planetary_ladder
 from tests.helpers import EXAMPLES
@@ -42,6 +43,24 @@ JSON = {"content-type": "application/json"}
 GENERATED_REQUEST_ID = re.compile(r"[0-9a-f]{32}")
 
 _unique = itertools.count(1)
+
+
+# The example documents (shared-schema/examples), by name.
+PRESETS = sorted(p.stem for p in EXAMPLES.glob("*.json"))
+
+
+def engine(doc: dict[str, Any], **options: bool) -> dict[str, Any]:
+    """The model computed in this process, as the JSON the service sends."""
+    out: dict[str, Any] = json.loads(json.dumps(gearspace.build_model(copy.deepcopy(doc), **options).to_dict()))
+    return out
+
+
+def model(client: TestClient, doc: Any, query: str = "") -> dict[str, Any]:
+    response = client.post("/api/v1/model" + query, content=json.dumps(doc), headers=JSON)
+    assert response.status_code == 200, response.text[:1000]
+    assert response.headers.get("x-request-id")
+    body: dict[str, Any] = strict_json(response.content)
+    return body
 
 
 def settings(**overrides: Any) -> Settings:
@@ -107,7 +126,8 @@ def strict_json(text: str | bytes) -> Any:
 
 
 def post_raw(client: TestClient, path: str, body: bytes, **headers: str) -> httpx.Response:
-    return client.post(path, content=body, headers={**JSON, **headers})
+    response: httpx.Response = client.post(path, content=body, headers={**JSON, **headers})
+    return response
 
 
 def assert_error(response: httpx.Response, status: int, code: str) -> dict[str, Any]:
@@ -126,7 +146,7 @@ def validate(client: TestClient, doc: Any) -> dict[str, Any]:
     """POST /api/v1/validate: 200 and a well-formed answer."""
     response = client.post("/api/v1/validate", content=json.dumps(doc), headers=JSON)
     assert response.status_code == 200, response.text[:500]
-    body = strict_json(response.content)
+    body: dict[str, Any] = strict_json(response.content)
     assert set(body) == {"valid", "errors", "warnings"}, body
     assert body["valid"] is (not body["errors"])
     for key, severity in (("errors", "error"), ("warnings", "warning")):

@@ -50,7 +50,7 @@ def assert_rejected(client: TestClient, body: bytes, code: str, path: str) -> di
     """JSON that is no valid topology: /validate 200 with ``code`` at ``path``; /model 422, same diagnostics."""
     response = post_raw(client, "/api/v1/validate", body)
     assert response.status_code == 200, response.text[:500]
-    verdict = strict_json(response.content)
+    verdict: dict[str, Any] = strict_json(response.content)
     assert verdict["valid"] is False
     found = [(d["code"], d["path"]) for d in verdict["errors"]]
     assert (code, path) in found, found
@@ -376,9 +376,9 @@ WRONG_TYPES: dict[str, tuple[Any, str, str]] = {
     "components is an object": ({"schema_version": 1, "components": {"w1": {}}}, "invalid_field", "/components"),
     "components is null": ({"schema_version": 1, "components": None}, "invalid_field", "/components"),
     "components missing": ({"schema_version": 1}, "missing_field", "/components"),
-    "a component is a number": (document(shaft("a"), torque("T", "a"), 7), "invalid_document", "/components/2"),
-    "a component is a list": (document(["rigid_shaft"]), "invalid_document", "/components/0"),
-    "a component is a string": (document("shaft"), "invalid_document", "/components/0"),
+    "a component is a number": (document(shaft("a"), torque("T", "a"), 7), "invalid_document", "/components/2"),  # type: ignore[arg-type]
+    "a component is a list": (document(["rigid_shaft"]), "invalid_document", "/components/0"),  # type: ignore[arg-type]
+    "a component is a string": (document("shaft"), "invalid_document", "/components/0"),  # type: ignore[arg-type]
     "id is a number": (one_shaft(id=1), "invalid_id", "/components/0/id"),
     "id is null": (one_shaft(id=None), "invalid_id", "/components/0/id"),
     "id missing": (document({"type": "rigid_shaft", "inertia": 1, "damping": 0}), "missing_field", "/components/0/id"),
@@ -397,6 +397,11 @@ WRONG_TYPES: dict[str, tuple[Any, str, str]] = {
     "symbol is a number": (one_shaft(inertia={"symbol": 1}), "invalid_symbol_name", "/components/0/inertia/symbol"),
     "symbol is an object": (
         one_shaft(inertia={"symbol": {"name": "J"}}),
+        "invalid_symbol_name",
+        "/components/0/inertia/symbol",
+    ),
+    "symbol is a Python keyword": (
+        one_shaft(inertia={"symbol": "lambda", "value": 1}),
         "invalid_symbol_name",
         "/components/0/inertia/symbol",
     ),
@@ -421,13 +426,13 @@ WRONG_TYPES: dict[str, tuple[Any, str, str]] = {
         "missing_port",
         "/components/2/ports",
     ),
-    "port target is a number": (two_shafts(gear("g", "a", 2, 1, 2)), "invalid_port", "/components/2/ports/secondary"),
+    "port target is a number": (two_shafts(gear("g", "a", 2, 1, 2)), "invalid_port", "/components/2/ports/secondary"),  # type: ignore[arg-type]
     "port target is an object": (
-        two_shafts(gear("g", {"id": "a"}, "b", 1, 2)),
+        two_shafts(gear("g", {"id": "a"}, "b", 1, 2)),  # type: ignore[arg-type]
         "invalid_port",
         "/components/2/ports/primary",
     ),
-    "port target is null": (two_shafts(gear("g", None, "b", 1, 2)), "missing_port", "/components/2/ports/primary"),
+    "port target is null": (two_shafts(gear("g", None, "b", 1, 2)), "missing_port", "/components/2/ports/primary"),  # type: ignore[arg-type]
     "unknown port": (
         two_shafts({**gear("g", "a", "b", 1, 2), "ports": {"primary": "a", "secondary": "b", "third": "a"}}),
         "unknown_field",
@@ -564,9 +569,10 @@ def test_injection_looking_field_names(client: TestClient, key: str) -> None:
 
 
 def test_symbol_names_that_mean_something_to_sympy_stay_plain_symbols(client: TestClient) -> None:
-    """I, E, pi, oo, nan, zoo, S, N, Q, lambda ... are symbol names like any other: were any text sympified,
-    I would be the imaginary unit and the numbers would change."""
-    names = ["I", "E", "pi", "oo", "nan", "zoo", "S", "N", "O", "Q", "lambda", "None", "True", "exec", "eval"]
+    """I, E, pi, oo, nan, zoo, S, N, Q, exec ... are symbol names like any other: were any text sympified,
+    I would be the imaginary unit and the numbers would change. (Python's keywords, lambda, None, True ..., are
+    refused: the answer's sympy text could not be read back with them; see the next test.)"""
+    names = ["I", "E", "pi", "oo", "nan", "zoo", "S", "N", "O", "Q", "exec", "eval", "print", "match", "type"]
     values = list(range(1, len(names) + 1))
     special = document(
         *[shaft(f"s{i}", sym(n, v), 0) for i, (n, v) in enumerate(zip(names, values))], torque("T", "s0")
@@ -583,6 +589,16 @@ def test_symbol_names_that_mean_something_to_sympy_stay_plain_symbols(client: Te
     reference = strict_json(post_raw(client, "/api/v1/model", encoded(plain)).content)
     assert answer["matrices"]["M_q"]["numeric"] == reference["matrices"]["M_q"]["numeric"] == [[float(sum(values))]]
     assert [answer["matrices"]["M_bar"]["symbolic"][i][i] for i in range(len(names))] == names
+
+
+@pytest.mark.parametrize("name", ["lambda", "None", "True", "class", "import"])
+def test_python_keywords_are_refused_as_symbol_names(client: TestClient, name: str) -> None:
+    """sympy.sympify cannot read ``lambda*x`` (nor ``None*x``): a diagnostic that names the symbol and the component."""
+    doc = document(shaft("a", sym("J", 1)), shaft("b", sym(name, 2)), gear("g", "a", "b", 1, 2), torque("T", "a"))
+    verdict = assert_rejected(client, encoded(doc), "invalid_symbol_name", "/components/1/inertia/symbol")
+    [error] = verdict["errors"]
+    assert error["components"] == ["b"]
+    assert f"'{name}'" in error["message"] and "'b'" in error["message"] and "keyword" in error["message"]
 
 
 # -- afterwards -------------------------------------------------------------------------------------------------------

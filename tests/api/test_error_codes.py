@@ -451,11 +451,13 @@ def walk(members: list[Any], check: Callable[[Any], None]) -> None:
     assert not failures, "\n".join(f"{code}: {why}" for code, why in failures.items())
 
 
+@pytest.mark.slow  # provokes every error code, worker faults included
 def test_every_error_code_is_provoked_through_the_api(services: Services) -> None:
     """The walk of ErrorCode: the cheap codes first, then the live servers' (each server starts when first needed)."""
     walk(list(ErrorCode), lambda code: check_error_code(services, code))
 
 
+@pytest.mark.slow  # provokes every diagnostic code through the API
 def test_every_diagnostic_code_is_provoked_through_the_api(services: Services) -> None:
     walk(list(Code), lambda code: check_diagnostic_code(services, code))
 

@@ -34,7 +34,7 @@ def test_each_format_is_a_named_file(client: TestClient, preset: str, format: st
     response = post(client, doc, format)
     assert response.status_code == 200, response.text[:500]
     assert response.headers["content-type"].split(";")[0] == MEDIA_TYPES[format]
-    out = gearspace.build_model(doc).export(format)  # type: ignore[arg-type]
+    out = gearspace.build_model(doc).export(format)
     assert response.headers["content-disposition"] == f'attachment; filename="{out.file_name}"'
     assert out.file_name.endswith(EXTENSIONS[format]) and out.file_name != "model" + EXTENSIONS[format]
     assert response.text == out.text  # the same file as Model.export, the command line
@@ -85,6 +85,7 @@ def test_an_invalid_topology(client: TestClient) -> None:
     assert_error(client.post("/api/v1/export?format=json", content=b"{", headers=JSON), 400, "invalid_json")
 
 
+@pytest.mark.slow  # a service of its own with a small response limit
 def test_a_file_past_the_response_limit() -> None:
     with serve(workers=1, max_response_bytes=2000) as small:
         body = assert_error(post(small, example("paper_fig3"), "matlab"), 422, "response_too_large")

@@ -45,6 +45,7 @@ def test_the_fmu_needs_every_value(client: TestClient) -> None:
     assert "1 parameter has no value: J_1" in body["message"], body["message"]
 
 
+@pytest.mark.slow  # a server of its own, without a compiler
 def test_a_server_without_a_c_compiler(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     """Not the request's fault: 503 worker_failed, saying that this server cannot build FMUs."""
     monkeypatch.delenv("CC", raising=False)

@@ -43,6 +43,8 @@ from tests.api.live_support import (
 from tests.cases import eight_speed_all_slipping
 from tests.live import Server, running_server
 
+pytestmark = pytest.mark.slow  # live servers whose workers are killed, starved and replaced
+
 EXAMPLES = Path(__file__).resolve().parents[2] / "shared-schema" / "examples"
 MANY_COMPONENTS = "5000"  # GEARSPACE_MAX_COMPONENTS of the servers that take the long chains
 

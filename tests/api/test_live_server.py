@@ -22,6 +22,8 @@ import pytest
 from tests.cases import planetary_ladder
 from tests.live import Server, running_server, worker_pids
 
+pytestmark = pytest.mark.slow  # a live server (gearspace serve) per test
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "shared-schema" / "examples"
 WORKERS = 2
@@ -34,7 +36,8 @@ _unique = itertools.count(1)
 
 
 def _example(name: str) -> dict[str, Any]:
-    return json.loads((EXAMPLES / f"{name}.json").read_text(encoding="utf-8"))
+    doc: dict[str, Any] = json.loads((EXAMPLES / f"{name}.json").read_text(encoding="utf-8"))
+    return doc
 
 
 def paper(vary: bool = True) -> dict[str, Any]:
@@ -186,11 +189,13 @@ def test_bad_inputs_do_not_take_the_server_down(server: Server, client: httpx.Cl
         for offset in range(0, len(big), 256 * 1024):
             yield big[offset : offset + 256 * 1024]
 
+    streamed: httpx.Response | None
     try:
-        response = client.post("/api/v1/model", content=chunks(), headers=headers)
+        streamed = client.post("/api/v1/model", content=chunks(), headers=headers)
     except httpx.WriteError:  # the server may answer and close before the client has sent everything
-        response = None
-    if response is not None:
+        streamed = None
+    if streamed is not None:
+        response = streamed
         assert response.status_code == 413, response.text
         assert response.json()["code"] == "payload_too_large"
 

@@ -24,6 +24,7 @@ import pytest
 import schemathesis
 from fastapi import FastAPI
 from hypothesis import HealthCheck, settings
+from schemathesis.checks import CheckFunction
 from schemathesis.python import asgi
 from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
@@ -31,6 +32,8 @@ from gearspace.api import create_app
 from tests.api.support import JSON, TestClient, example, resolve_parent
 from tests.api.support import settings as service_settings
 from tests.helpers import EXAMPLES, ROOT
+
+pytestmark = pytest.mark.slow  # property-based runs against the whole API (minutes)
 
 TOPOLOGY_SCHEMA = json.loads((ROOT / "shared-schema" / "topology.schema.json").read_text(encoding="utf-8"))
 TOPOLOGY = jsonschema.Draft202012Validator(TOPOLOGY_SCHEMA)
@@ -61,7 +64,7 @@ SPEC = SPEC_APP.openapi()
 schema = schemathesis.openapi.from_dict(generatable(SPEC))
 schema.app = SPEC_APP  # ASGI transport; each call names the app that answers (fresh_app)
 
-EXCLUDED = {
+EXCLUDED: dict[str, list[CheckFunction]] = {
     # /validate exists to report what is wrong with a document: by the contract it answers 200 (with
     # valid: false and the diagnostics) for every JSON body, schema-violating ones included, so "negative
     # data must be rejected with a 4xx" does not apply. Replaced by check_validate_answer below, which
@@ -75,6 +78,7 @@ EXCLUDED = {
     # The same for the transmission analysis, and more: a schema-valid document without a shift table (or with an
     # input the query names but the drawing has not) has no modes to analyze. Replaced by check_modes_answer.
     "/api/v1/modes": [positive_data_acceptance],
+    "/api/v1/shift-table": [positive_data_acceptance],
     # The same for the dynamic analysis: a schema-valid request may name an input the model does not have.
     "/api/v1/analysis": [positive_data_acceptance],
     # The same for the exports, and more: a schema-valid document with a symbol without a value has no numeric
@@ -91,7 +95,7 @@ def fresh_app() -> FastAPI:
 
 @schema.parametrize()
 @settings(max_examples=30, deadline=None, suppress_health_check=list(HealthCheck), database=None)
-def test_api_conforms_to_its_openapi_spec(case: schemathesis.Case, fresh_app: FastAPI) -> None:
+def test_api_conforms_to_its_openapi_spec(case: schemathesis.Case[Any], fresh_app: FastAPI) -> None:
     response = case.call_and_validate(app=fresh_app, excluded_checks=EXCLUDED.get(case.operation.path, []))
     assert response.status_code < 500
     assert response.headers.get("x-request-id")
@@ -99,11 +103,11 @@ def test_api_conforms_to_its_openapi_spec(case: schemathesis.Case, fresh_app: Fa
         check_validate_answer(case, response)
     elif case.operation.path == "/api/v1/model":
         check_model_answer(case, response, fresh_app)
-    elif case.operation.path in ("/api/v1/modes", "/api/v1/analysis", "/api/v1/export"):
+    elif case.operation.path in ("/api/v1/shift-table", "/api/v1/modes", "/api/v1/analysis", "/api/v1/export"):
         check_modes_answer(case, response)
 
 
-def sent_json(case: schemathesis.Case) -> tuple[bool, Any]:
+def sent_json(case: schemathesis.Case[Any]) -> tuple[bool, Any]:
     """Whether the case sent a JSON body, and that body."""
     body = case.body
     if isinstance(body, (dict, list, str, int, float, bool)) or body is None:
@@ -115,7 +119,7 @@ def sent_json(case: schemathesis.Case) -> tuple[bool, Any]:
     return False, None
 
 
-def check_validate_answer(case: schemathesis.Case, response: Any) -> None:
+def check_validate_answer(case: schemathesis.Case[Any], response: Any) -> None:
     is_json, body = sent_json(case)
     if not is_json or response.status_code != 200:
         return
@@ -126,7 +130,7 @@ def check_validate_answer(case: schemathesis.Case, response: Any) -> None:
         assert resolve_parent(body, diagnostic["path"]), diagnostic
 
 
-def check_model_answer(case: schemathesis.Case, response: Any, app: FastAPI) -> None:
+def check_model_answer(case: schemathesis.Case[Any], response: Any, app: FastAPI) -> None:
     is_json, body = sent_json(case)
     if not is_json or response.status_code != 422:
         return
@@ -136,7 +140,8 @@ def check_model_answer(case: schemathesis.Case, response: Any, app: FastAPI) -> 
         return
     # The 422 carries what /validate says of the same document. Asked through schemathesis' own client
     # on the same app (its lifespan, hence its worker, is running).
-    checked = asgi.get_client(app).post("/api/v1/validate", data=json.dumps(body), headers=JSON)
+    # (FastAPI's ASGI signature uses MutableMapping where schemathesis' uses dict)
+    checked = asgi.get_client(app).post("/api/v1/validate", data=json.dumps(body), headers=JSON)  # type: ignore[arg-type]
     assert checked.status_code == 200, (checked.status_code, checked.text[:300], body)
     verdict = checked.json()
     assert answer["errors"] == verdict["errors"]
@@ -145,7 +150,7 @@ def check_model_answer(case: schemathesis.Case, response: Any, app: FastAPI) -> 
         assert answer["warnings"] == verdict["warnings"]
 
 
-def check_modes_answer(case: schemathesis.Case, response: Any) -> None:
+def check_modes_answer(case: schemathesis.Case[Any], response: Any) -> None:
     """A refused analysis says why: an invalid topology (with its diagnostics, each at a path of the document or of
     its shift table) or an invalid request, never anything vaguer."""
     is_json, _ = sent_json(case)

@@ -13,8 +13,9 @@ import json
 import os
 import signal
 import socket
-from collections.abc import Iterator
-from typing import Any
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Any, TypeVar
 
 import httpx
 import pytest
@@ -23,7 +24,10 @@ import gearspace
 from tests.api.live_support import Posting, access_log, health, pool_back, slow_chain, the_busy_worker, wait_for
 from tests.live import Server, running_server
 
+pytestmark = pytest.mark.slow  # a live server and a slow document per test
+
 N = 400  # shafts of the symbolic chain: seconds of work, time enough to join and leave
+T = TypeVar("T")
 
 
 @pytest.fixture(scope="module")
@@ -61,11 +65,31 @@ def entry(server: Server, request_id: str) -> dict[str, Any]:
     return line
 
 
-def test_two_identical_requests_share_one_computation(server: Server) -> None:
+@dataclass
+class Computing:
+    """The one worker, idle, and a slow document for it; :meth:`start` sends the first request for it."""
+
+    server: Server
+    worker: int
+    doc: dict[str, Any]
+
+    def start(self, send: Callable[[Server, dict[str, Any], str], T], request_id: str) -> T:
+        """The first request (``send``: ``Posting`` or a raw ``send``), once the worker computes it."""
+        first = send(self.server, self.doc, request_id)
+        assert the_busy_worker(self.server) == self.worker
+        return first
+
+
+@pytest.fixture
+def computing(server: Server) -> Computing:
+    """The worker back and idle (the test before may have had it stopped), and the slow document."""
     (worker,) = pool_back(server, 1)
-    doc = slow_chain(N)
-    first = Posting(server, doc, "shared-1")
-    assert the_busy_worker(server) == worker
+    return Computing(server, worker, slow_chain(N))
+
+
+def test_two_identical_requests_share_one_computation(server: Server, computing: Computing) -> None:
+    worker, doc = computing.worker, computing.doc
+    first = computing.start(Posting, "shared-1")
     labelled = json.loads(json.dumps(doc))
     labelled["components"][0]["label"] = "Motor"  # labels do not change the model: the same computation
     second = Posting(server, labelled, "shared-2")
@@ -83,11 +107,9 @@ def test_two_identical_requests_share_one_computation(server: Server) -> None:
     assert health(server)["computations"] == 0
 
 
-def test_the_first_client_leaving_does_not_fail_the_second(server: Server) -> None:
-    (worker,) = pool_back(server, 1)
-    doc = slow_chain(N)
-    leaving = send(server, doc, "leaves-1")
-    assert the_busy_worker(server) == worker
+def test_the_first_client_leaving_does_not_fail_the_second(server: Server, computing: Computing) -> None:
+    worker, doc = computing.worker, computing.doc
+    leaving = computing.start(send, "leaves-1")
     staying = Posting(server, doc, "stays-2")
     waiting(server, 2)
     leaving.close()
@@ -101,11 +123,9 @@ def test_the_first_client_leaving_does_not_fail_the_second(server: Server) -> No
     assert f"job cancelled; worker {worker} stopped" not in server.log_text()
 
 
-def test_the_last_client_leaving_stops_the_computation(server: Server) -> None:
-    (worker,) = pool_back(server, 1)
-    doc = slow_chain(N)
-    first = send(server, doc, "gone-1")
-    assert the_busy_worker(server) == worker
+def test_the_last_client_leaving_stops_the_computation(server: Server, computing: Computing) -> None:
+    worker, doc = computing.worker, computing.doc
+    first = computing.start(send, "gone-1")
     second = send(server, doc, "gone-2")
     waiting(server, 2)
     first.close()
@@ -117,11 +137,9 @@ def test_the_last_client_leaving_stops_the_computation(server: Server) -> None:
     assert health(server)["computations"] == 0
 
 
-def test_an_error_reaches_every_waiter_with_its_own_request_id(server: Server) -> None:
-    (worker,) = pool_back(server, 1)
-    doc = slow_chain(N)
-    first = Posting(server, doc, "abort-1")
-    assert the_busy_worker(server) == worker
+def test_an_error_reaches_every_waiter_with_its_own_request_id(server: Server, computing: Computing) -> None:
+    worker, doc = computing.worker, computing.doc
+    first = computing.start(Posting, "abort-1")
     second = Posting(server, doc, "abort-2")
     waiting(server, 2)
     os.kill(worker, signal.SIGABRT)  # FLINT's abort when an allocation fails: the memory limit

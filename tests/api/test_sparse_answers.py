@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
+import pytest
+
 import gearspace
 from gearspace.api.models import ModelResponse
 from gearspace.core.matrix import SPARSE_ABOVE
@@ -100,6 +102,7 @@ def test_an_unknown_format_is_422_invalid_request(client: TestClient) -> None:
         assert "format" in body["message"], body
 
 
+@pytest.mark.slow  # a 1,000-shaft chain through the service
 def test_a_1000_shaft_chain_answers_sparse_and_small() -> None:
     doc = chain(1000, symbolic=False)  # 2,001 components
     with serve(workers=1, max_components=2500) as client:

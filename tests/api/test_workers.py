@@ -12,6 +12,8 @@ from gearspace.api.workers import ComputationTimeout, PoolBusy, WorkerFailed, Wo
 from tests.cases import planetary_ladder
 from tests.helpers import EXAMPLES
 
+pytestmark = pytest.mark.slow  # worker processes started, stopped and replaced
+
 
 def paper() -> dict[str, Any]:
     return {"document": json.loads((EXAMPLES / "paper_fig3.json").read_text()), "symbolic": False, "numeric": True}

@@ -72,3 +72,12 @@ def page(browser: Browser, server: Server, request: pytest.FixtureRequest) -> It
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(ARTIFACTS / f"{request.node.name}.png"), full_page=True)
     context.close()
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Every end-to-end scenario needs Chromium (and the built editor): marked ``tools``, like the Octave and
+    pdfLaTeX tests (``make quick`` leaves them out). A conftest's hook sees every item of the run: only ours."""
+    here = Path(__file__).parent
+    for item in items:
+        if item.path.is_relative_to(here):
+            item.add_marker(pytest.mark.tools)

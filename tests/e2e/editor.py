@@ -23,7 +23,8 @@ ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts" / "e2e"
 
 
 def example(name: str) -> dict[str, Any]:
-    return json.loads((EXAMPLES / f"{name}.json").read_text(encoding="utf-8"))
+    document: dict[str, Any] = json.loads((EXAMPLES / f"{name}.json").read_text(encoding="utf-8"))
+    return document
 
 
 # -- the canvas -----------------------------------------------------------------------------------
@@ -157,11 +158,12 @@ def set_symbol(page: Page, param: str, symbol: str, value: float | int) -> None:
 def autosaved(page: Page) -> dict[str, Any]:
     text = page.evaluate(f"localStorage.getItem({json.dumps(AUTOSAVE_KEY)})")
     assert text, "nothing autosaved"
-    return json.loads(text)
+    document: dict[str, Any] = json.loads(text)
+    return document
 
 
 def component(doc: dict[str, Any], cid: str) -> dict[str, Any]:
-    found = [c for c in doc["components"] if c["id"] == cid]
+    found: list[dict[str, Any]] = [c for c in doc["components"] if c["id"] == cid]
     assert len(found) == 1, f"{cid} in {[c['id'] for c in doc['components']]}"
     return found[0]
 
@@ -173,7 +175,8 @@ def save(page: Page, to: Path) -> dict[str, Any]:
     download = info.value
     assert download.suggested_filename.endswith(".json"), download.suggested_filename
     download.save_as(to)
-    return json.loads(to.read_text(encoding="utf-8"))
+    document: dict[str, Any] = json.loads(to.read_text(encoding="utf-8"))
+    return document
 
 
 def load_preset(page: Page, preset: str) -> None:
@@ -224,7 +227,8 @@ def shown_number(text: str) -> float:
 
 
 def value_of(parameter: Any) -> float:
-    return parameter["value"] if isinstance(parameter, dict) else parameter
+    value: float = parameter["value"] if isinstance(parameter, dict) else parameter
+    return value
 
 
 def assert_same_topology(saved: dict[str, Any], paper: dict[str, Any]) -> None:

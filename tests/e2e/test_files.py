@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 import httpx
-from playwright.sync_api import Page, expect
+from playwright.sync_api import FilePayload, Page, expect
 
 from tests.e2e import editor as ed
 from tests.live import Server
@@ -42,7 +42,7 @@ def test_open_refuses_broken_files_and_keeps_the_drawing(page: Page) -> None:
     message = page.get_by_test_id("message")
     opener = page.get_by_test_id("open-file")
     for name, content, reason in BROKEN:
-        opener.set_input_files(files=[{"name": name, "mimeType": "application/json", "buffer": content}])
+        opener.set_input_files(files=[FilePayload(name=name, mimeType="application/json", buffer=content)])
         expect(message).to_be_visible()
         expect(message).to_have_attribute("role", "alert")
         expect(message).to_contain_text(f"{name} was not opened: {reason}")
@@ -54,7 +54,7 @@ def test_open_refuses_broken_files_and_keeps_the_drawing(page: Page) -> None:
         expect(message).to_have_count(0)
     # Still the preset's drawing, still fine.
     assert ed.wait_checked(page) == "No problems found: ready to compute."
-    opener.set_input_files(files=[{"name": "notes.json", "mimeType": "application/json", "buffer": b"nope"}])
+    opener.set_input_files(files=[FilePayload(name="notes.json", mimeType="application/json", buffer=b"nope")])
     expect(message).to_contain_text("notes.json was not opened")  # the end picture: the refusal
 
 

@@ -9,7 +9,7 @@ import json
 import re
 
 import httpx
-from playwright.sync_api import Locator, Page, expect
+from playwright.sync_api import FilePayload, Locator, Page, expect
 
 from tests.e2e import editor as ed
 from tests.e2e.editor import ARTIFACTS
@@ -152,7 +152,7 @@ def formula_text(page: Page, matrix: str) -> str:
 
 def test_decimals_option_changes_the_display_only(page: Page, server: Server) -> None:
     page.get_by_test_id("open-file").set_input_files(
-        files=[{"name": "long.json", "mimeType": "application/json", "buffer": json.dumps(LONG).encode()}]
+        files=[FilePayload(name="long.json", mimeType="application/json", buffer=json.dumps(LONG).encode())]
     )
     expect(page.get_by_test_id("node-w")).to_be_visible()
     ed.compute(page)

@@ -10,7 +10,8 @@ from tests.live import Server
 
 
 def clipboard(page: Page) -> str:
-    return page.evaluate("navigator.clipboard.readText()")
+    text: str = page.evaluate("navigator.clipboard.readText()")
+    return text
 
 
 def test_symbolic_results_of_the_paper_preset(page: Page, server: Server) -> None:

@@ -1,5 +1,5 @@
-"""The Shift table tab: the 8-speed's modes with their ratios (POST /api/v1/modes), ticking a
-shift element, "Find all modes" (every combination of the 5 clutches), applying a mode to the
+"""The Shift table tab: the 8-speed's gears with their ratios (POST /api/v1/shift-table), ticking a
+shift element, "Find all gears" (every combination of the 5 clutches), applying a gear to the
 drawing (its clutches' engaged flags, the model computed) and undoing it."""
 
 from __future__ import annotations
@@ -35,12 +35,12 @@ def shift_table(page: Page) -> Locator:
     return page.get_by_role("table", name="Shift table", exact=True)
 
 
-def row(table: Locator, mode: str) -> Locator:
-    return table.locator(f'tbody tr[data-mode="{mode}"]')
+def row(table: Locator, gear: str) -> Locator:
+    return table.locator(f'tbody tr[data-gear="{gear}"]')
 
 
-def cell(table: Locator, mode: str, column: str) -> Locator:
-    return row(table, mode).locator(f'td[data-col="{column}"]')
+def cell(table: Locator, gear: str, column: str) -> Locator:
+    return row(table, gear).locator(f'td[data-col="{column}"]')
 
 
 def screenshot(page: Page, name: str) -> None:
@@ -72,13 +72,13 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     expect(row(table, "1")).to_have_attribute("aria-current", "true")
 
     page.get_by_role("button", name="Analyze", exact=True).click()
-    for mode, ratio in RATIOS.items():
-        expect(cell(table, mode, "ratio")).to_have_text(ratio)
+    for gear, ratio in RATIOS.items():
+        expect(cell(table, gear, "ratio")).to_have_text(ratio)
     expect(cell(table, "1", "ratio")).to_have_attribute("title", re.compile(r"exactly 108/23"))
     expect(cell(table, "1", "step")).to_have_text("1.50")
     expect(cell(table, "R", "status")).to_have_text("gear (reverse)")
     expect(page.get_by_test_id("shift-spread")).to_have_text("Spread 7.04")
-    expect(page.get_by_test_id("modes-stale")).to_have_count(0)
+    expect(page.get_by_test_id("shift-table-stale")).to_have_count(0)
     screenshot(page, "shift_table_1280x720.png")
 
     # ticking a cell changes the table (saved in the document), and the analysis is stale
@@ -87,16 +87,16 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     expect(tick).to_have_attribute("aria-pressed", "true")
     expect(tick).to_have_text("●")
     assert ed.autosaved(page)["shift_table"]["modes"][0]["engaged"] == ["brake_A", "brake_B", "clutch_C", "clutch_D"]
-    expect(page.get_by_test_id("modes-stale")).to_contain_text("The table changed")
+    expect(page.get_by_test_id("shift-table-stale")).to_contain_text("The table changed")
     tick.click()
     expect(tick).to_have_attribute("aria-pressed", "false")
     assert ed.autosaved(page)["shift_table"]["modes"][0]["engaged"] == ["brake_A", "brake_B", "clutch_C"]
 
     # every combination of the five clutches
-    page.get_by_role("button", name="Find all modes", exact=True).click()
-    found = page.get_by_role("table", name="Modes found", exact=True)
+    page.get_by_role("button", name="Find all gears", exact=True).click()
+    found = page.get_by_role("table", name="Gears found", exact=True)
     expect(found.locator("tbody tr")).to_have_count(32)
-    expect(page.get_by_test_id("found-modes")).to_contain_text("Every combination (32): 9 gears")
+    expect(page.get_by_test_id("found-gears")).to_contain_text("Every combination (32): 9 gears")
     expect(row(found, "1").get_by_text("in the table as 1")).to_be_visible()
 
     # applying 3rd gear: the drawing's clutches follow, the model is computed; one undo step back
@@ -107,7 +107,7 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     )
     assert engaged(page) == ["brake_B", "clutch_C", "clutch_E"]
     # the analysis stays valid: it does not depend on the clutches' own flags
-    expect(page.get_by_test_id("modes-stale")).to_have_count(0)
+    expect(page.get_by_test_id("shift-table-stale")).to_have_count(0)
     expect(cell(table, "3", "ratio")).to_have_text("2.1039")
 
     page.get_by_role("button", name="Undo", exact=True).click()
@@ -132,19 +132,19 @@ def test_shift_table_edits_and_problems(page: Page) -> None:
     table = shift_table(page)
     expect(table.locator("tbody tr")).to_have_count(9)
 
-    # a new mode, named uniquely
-    page.get_by_role("button", name="Add mode", exact=True).click()
+    # a new gear, named uniquely
+    page.get_by_role("button", name="Add gear", exact=True).click()
     expect(row(table, "9")).to_have_count(1)
-    name = table.get_by_role("textbox", name="Name of mode 9", exact=True)
+    name = table.get_by_role("textbox", name="Name of gear 9", exact=True)
     name.fill("R")
     expect(name).to_have_attribute("aria-invalid", "true")
-    expect(row(table, "9").get_by_role("alert")).to_have_text('Another mode is called "R".')
+    expect(row(table, "9").get_by_role("alert")).to_have_text('Another gear is called "R".')
     name.fill("N")
     expect(row(table, "N")).to_have_count(1)
     assert [m["name"] for m in ed.autosaved(page)["shift_table"]["modes"]][-1] == "N"
     table.get_by_role("button", name="clutch_C engaged in N", exact=True).click()
     assert ed.autosaved(page)["shift_table"]["modes"][-1] == {"name": "N", "engaged": ["clutch_C"]}
-    table.get_by_role("button", name="Delete mode N", exact=True).click()
+    table.get_by_role("button", name="Delete gear N", exact=True).click()
     expect(table.locator("tbody tr")).to_have_count(9)
 
     # a bad table: the service's diagnostics (paths /shift_table/...) in Problems and for Analyze
@@ -156,7 +156,7 @@ def test_shift_table_edits_and_problems(page: Page) -> None:
     problem.get_by_role("button").click()
     expect(page.get_by_role("tab", name="Shift table")).to_have_attribute("aria-selected", "true")
     page.get_by_role("button", name="Analyze", exact=True).click()
-    error = page.get_by_test_id("modes-error")
+    error = page.get_by_test_id("shift-table-error")
     expect(error).to_contain_text("The shift table could not be analyzed")
     expect(error.locator('li[data-code="same_shaft_twice"]')).to_have_count(1)
     screenshot(page, "shift_table_problems_1280x720.png")
@@ -196,16 +196,16 @@ def test_every_preset_shows_its_published_ratios(page: Page) -> None:
         table = shift_table(page)
         expect(table.locator("tbody tr")).to_have_count(len(ratios))
         # analyzed by itself when the tab opens (no Analyze needed)
-        for mode, ratio in ratios.items():
-            expect(cell(table, mode, "ratio")).to_have_text(ratio)
-            expect(cell(table, mode, "status")).to_have_text("gear (reverse)" if mode == "R" else "gear")
+        for gear, ratio in ratios.items():
+            expect(cell(table, gear, "ratio")).to_have_text(ratio)
+            expect(cell(table, gear, "status")).to_have_text("gear (reverse)" if gear == "R" else "gear")
         # the drawing's own engagement in detail: its element torques and slip speeds
-        details = page.get_by_test_id("mode-details")
+        details = page.get_by_test_id("gear-details")
         expect(details).to_be_visible()
-        expect(details.get_by_test_id("mode-torques")).to_contain_text("output: -")
+        expect(details.get_by_test_id("gear-torques")).to_contain_text("output: -")
     screenshot(page, "shift_table_ten_speed_1280x720.png")
     page.get_by_role("button", name="Full height", exact=True).click()
-    expect(page.get_by_test_id("mode-details")).to_be_in_viewport()
+    expect(page.get_by_test_id("gear-details")).to_be_in_viewport()
     screenshot(page, "shift_table_ten_speed_full_height_1280x720.png")
 
 
@@ -218,7 +218,7 @@ def test_the_power_split_mode_shows_its_lever_relation(page: Page) -> None:
     page.get_by_role("button", name="Analyze", exact=True).click()
     expect(cell(table, "Power split", "status")).to_have_text("multi-DOF")
     expect(cell(table, "Power split", "ratio")).to_have_text("—")
-    speeds = page.get_by_test_id("mode-speeds")
+    speeds = page.get_by_test_id("gear-speeds")
     # (z_S + z_R) w_carrier = z_S w_sun + z_R w_ring: MG1 = 3.6 engine - 2.6 ring, the ring 4235/1296 x the output
     expect(speeds).to_contain_text("= 3.6000 engine − 8.4961 output")
     # the further shafts reported come from the table's shafts: MG2 taken away and added again
@@ -232,5 +232,5 @@ def test_the_power_split_mode_shows_its_lever_relation(page: Page) -> None:
     assert ed.autosaved(page)["shift_table"]["shafts"] == ["mg1", "mg2"]
     screenshot(page, "shift_table_shafts_1280x720.png")
     chooser.locator("summary").click()
-    expect(page.get_by_test_id("mode-torques")).to_contain_text("-0.2778")  # MG1 reacts 30/108 of the engine torque
+    expect(page.get_by_test_id("gear-torques")).to_contain_text("-0.2778")  # MG1 reacts 30/108 of the engine torque
     screenshot(page, "shift_table_power_split_1280x720.png")

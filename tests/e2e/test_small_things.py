@@ -138,7 +138,8 @@ def test_port_dot_catches_the_pointer_a_few_pixels_off(page: Page) -> None:
 
 def order(page: Page) -> list[str]:
     states = page.get_by_role("list", name="States in priority order").locator("li[data-state]")
-    return states.evaluate_all("els => els.map(e => e.dataset.state)")
+    ids: list[str] = states.evaluate_all("els => els.map(e => e.dataset.state)")
+    return ids
 
 
 def test_priority_reorders_by_mouse_drag(page: Page) -> None:

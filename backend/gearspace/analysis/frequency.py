@@ -1,4 +1,4 @@
-"""Frequency responses H(j w) = C (j w I - A)^-1 B + D on a grid chosen from the modes, and DC gains."""
+"""Frequency responses H(j w) = C (j w I - A)^-1 B + D on a grid chosen from the modes of the model."""
 
 from __future__ import annotations
 
@@ -6,9 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
-from .eigen import Mode
 from .linear import AnalysisError, Array, LinearModel
 
 MAX_POINTS = 5000
@@ -19,12 +17,25 @@ CHUNK_BYTES = 32 * 1024 * 1024  # the batched solves work on at most this much a
 
 @dataclass(frozen=True)
 class Pair:
+    """The frequency response of one input/output pair.
+
+    Attributes
+    ----------
+    input, output : str
+        The ids of the input and the output.
+    response : ndarray
+        H(j w) at each frequency of the grid (complex).
+    dc_gain : float or None
+        H(0); None where the pair has a pole at 0 (or nothing settles).
+    """
+
     input: str
     output: str
     response: np.ndarray  # complex, per frequency
     dc_gain: float | None
 
     def to_dict(self) -> dict[str, object]:
+        """Return the magnitude (dB, null where H is exactly 0) and unwrapped phase (degrees) as JSON-ready data."""
         magnitude = np.abs(self.response)
         with np.errstate(divide="ignore"):
             db = 20 * np.log10(magnitude)
@@ -41,11 +52,23 @@ class Pair:
 
 @dataclass(frozen=True)
 class FrequencyResponse:
+    """Frequency responses of some input/output pairs on one grid.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray
+        The grid (Hz), increasing.
+    resonances_hz : list of float
+        The natural frequencies of the oscillating modes within the grid.
+    pairs : list of Pair
+    """
+
     frequencies_hz: Array
     resonances_hz: list[float]
     pairs: list[Pair]
 
     def to_dict(self) -> dict[str, object]:
+        """Return the responses as JSON-ready data (docs/dynamics.md, the answer's ``frequency_response``)."""
         return {
             "frequencies_hz": [float(f) for f in self.frequencies_hz],
             "resonances_hz": self.resonances_hz,
@@ -54,16 +77,40 @@ class FrequencyResponse:
 
 
 def frequency_grid(
-    modes: Sequence[Mode], points: int, f_min: float | None = None, f_max: float | None = None
+    linear: LinearModel, points: int, f_min: float | None = None, f_max: float | None = None
 ) -> tuple[Array, list[float]]:
-    """A log grid from a decade below the lowest mode to a decade above the highest, with extra points around
-    each resonance (within a few half-power bandwidths), and the resonances in it."""
-    moving = [m.frequency_hz for m in modes if m.kind != "rigid" and m.frequency_hz > 0]
+    """Choose a log grid from a decade below the lowest mode to a decade above the highest, denser near resonances.
+
+    Parameters
+    ----------
+    linear : LinearModel
+        Whose (kept) modes place the grid.
+    points : int
+        How many frequencies in all.
+    f_min, f_max : float, optional
+        The range (Hz); default a decade below the lowest non-rigid mode and above the highest (0.01 to 100 Hz
+        when every mode is rigid).
+
+    Returns
+    -------
+    grid : ndarray
+        Increasing frequencies (Hz): the log grid plus, per resonance, points within a few half-power bandwidths
+        and the peak itself.
+    resonances : list of float
+        The natural frequencies of the oscillating modes in the range.
+
+    Raises
+    ------
+    AnalysisError
+        The range is not 0 < f_min < f_max.
+    """
+    found = linear.modes()
+    moving = [m.frequency_hz for m in found if m.kind != "rigid" and m.frequency_hz > 0]
     low = f_min if f_min is not None else (min(moving) / 10 if moving else DEFAULT_BAND_HZ[0])
     high = f_max if f_max is not None else (max(moving) * 10 if moving else DEFAULT_BAND_HZ[1])
     if not (0 < low < high) or not np.isfinite(high):
         raise AnalysisError(f"The frequency range must satisfy 0 < f_min < f_max (got {low:g} to {high:g} Hz).")
-    resonances = [m for m in modes if m.kind == "oscillating" and low <= m.frequency_hz <= high]
+    resonances = [m for m in found if m.kind == "oscillating" and low <= m.frequency_hz <= high]
     extra_each = min(24, points // (4 * (len(resonances) + 1))) if resonances else 0
     extras: list[Array] = []
     for m in resonances:
@@ -83,15 +130,45 @@ def frequency_grid(
 
 def frequency_response(
     linear: LinearModel,
-    modes: Sequence[Mode],
     pairs: Sequence[tuple[str, str]] | None = None,
+    *,
     points: int = DEFAULT_POINTS,
     f_min: float | None = None,
     f_max: float | None = None,
-    dc: np.ndarray | None = None,
 ) -> FrequencyResponse:
-    """Magnitude and phase of every chosen input/output pair (default: all) on :func:`frequency_grid`;
-    ``dc``: the :func:`dc_gains` when the caller has them already."""
+    """Compute the magnitude and phase of input/output pairs on :func:`frequency_grid`, with their DC gains.
+
+    The grid comes from the model's modes and the DC gains from :meth:`LinearModel.dc_gains`, both computed once
+    per model (before issue 17 they were arguments, ``modes`` and ``dc``).
+
+    Parameters
+    ----------
+    linear : LinearModel
+    pairs : sequence of (input id, output id), optional
+        Default: every input with every output.
+    points : int, default 500
+        2 to 5,000 frequencies.
+    f_min, f_max : float, optional
+        The range in Hz (default: from the modes, see :func:`frequency_grid`).
+
+    Returns
+    -------
+    FrequencyResponse
+
+    Raises
+    ------
+    AnalysisError
+        An unknown input or output, a number of points or a range out of bounds.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> from gearspace import analysis
+    >>> lm = analysis.linear_model(gearspace.build_model(gearspace.example("paper_fig3"), symbolic=False))
+    >>> bode = analysis.frequency_response(lm, [("T_engine", "n_wheel_L")], points=200)
+    >>> len(bode.frequencies_hz), [round(f, 2) for f in bode.resonances_hz], round(bode.pairs[0].dc_gain, 4)
+    (200, [8.04], -2.8504)
+    """
     if not 2 <= points <= MAX_POINTS:
         raise AnalysisError(f"A frequency response has 2 to {MAX_POINTS} points, not {points}.")
     chosen = list(pairs) if pairs is not None else [(u, y) for u in linear.inputs for y in linear.outputs]
@@ -102,10 +179,9 @@ def frequency_response(
             raise AnalysisError(
                 f"'{y}' is not an output of the model (outputs: {', '.join(linear.outputs) or 'none'}; add a sensor)."
             )
-    grid, resonances = frequency_grid(modes, points, f_min, f_max)
+    grid, resonances = frequency_grid(linear, points, f_min, f_max)
     H = responses(linear, 2j * np.pi * grid)
-    if dc is None:
-        dc = dc_gains(linear)
+    dc = linear.dc_gains()
     out = []
     for u, y in chosen:
         j, i = linear.inputs.index(u), linear.outputs.index(y)
@@ -119,16 +195,31 @@ MODAL_CONDITION = 1e8
 
 
 def responses(linear: LinearModel, s: np.ndarray) -> np.ndarray:
-    """H(s) for each s: shape (len(s), outputs, inputs). Small models: batched LU solves, a chunk of frequencies
-    at a time (n^3 per frequency). Large ones: once A = V diag(lambda) V^-1, H(s) = (C V) diag(1 / (s - lambda))
-    (V^-1 B) + D at n outputs x inputs per frequency, when V is well conditioned (else the solves)."""
+    """H(s) = C (s I - A)^-1 B + D at each complex frequency s.
+
+    Small models: batched LU solves, a chunk of frequencies at a time (n^3 per frequency). Large ones: from the
+    model's eigendecomposition A = V diag(lambda) V^-1 (computed once, shared with its modes), H(s) =
+    (C V) diag(1 / (s - lambda)) (V^-1 B) + D at n outputs x inputs per frequency, when V is well conditioned
+    (else the solves).
+
+    Parameters
+    ----------
+    linear : LinearModel
+    s : ndarray
+        Complex frequencies (rad/s), e.g. ``2j * pi * f``.
+
+    Returns
+    -------
+    ndarray
+        Complex, shape (len(s), outputs, inputs).
+    """
     n = len(linear.coordinates)
     H = np.empty((len(s), len(linear.outputs), len(linear.inputs)), dtype=complex)
     H[:] = linear.D
     if n == 0 or not linear.inputs or not linear.outputs:
         return H
     if n > MODAL_ABOVE:
-        eigenvalues, V = np.linalg.eig(linear.A)
+        eigenvalues, V = linear.eigendecomposition()
         if np.linalg.cond(V) < MODAL_CONDITION:
             left = linear.C @ V
             right = np.linalg.solve(V, linear.B.astype(complex))
@@ -158,33 +249,3 @@ def _solve_or_inf(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         return np.linalg.solve(matrix, rhs)
     except np.linalg.LinAlgError:
         return np.full(rhs.shape, np.inf, dtype=complex)
-
-
-def dc_gains(linear: LinearModel) -> np.ndarray | None:
-    """The steady-state gains H(0) = D - C A^# B where they exist, inf where a pair has a pole at 0.
-
-    A rigid-body mode (an eigenvalue 0, e.g. a free-spinning shaft) makes A singular, yet a torsion or a
-    speed difference may still settle: with P0 the projector onto A's null space along its range (right and
-    left null vectors, valid when the zero eigenvalue is semisimple), a pair settles iff C P0 B is 0 for it,
-    and then H(0) = D - C ((A + P0)^-1 - P0) B (the group inverse of A). None when the zero eigenvalue is not
-    semisimple (a double integrator: nothing settles)."""
-    n = len(linear.coordinates)
-    if n == 0 or not linear.inputs or not linear.outputs:
-        return linear.D.copy()
-    A, B, C = linear.A, linear.B, linear.C
-    right = scipy.linalg.null_space(A, rcond=1e-10)
-    if right.shape[1] == 0:
-        return linear.D - C @ np.linalg.solve(A, B)
-    left = scipy.linalg.null_space(A.T, rcond=1e-10)
-    if left.shape[1] != right.shape[1]:
-        return None
-    coupling = left.T @ right
-    if np.linalg.cond(coupling) > 1e10:
-        return None  # not semisimple: a Jordan block at 0
-    P0 = right @ np.linalg.solve(coupling, left.T)
-    group = np.linalg.inv(A + P0) - P0
-    gains = linear.D - C @ group @ B
-    residue = C @ P0 @ B
-    size = max(1.0, float(np.max(np.abs(C))) * float(np.max(np.abs(B))))
-    gains = np.where(np.abs(residue) <= 1e-9 * size, gains, np.inf)
-    return np.asarray(gains, dtype=float)

@@ -1,5 +1,7 @@
-"""A simulation across a sequence of modes (shifts): the model of each mode between its switch times, and at
-each switch the state mapped by the physics of the method's coordinates.
+"""A simulation across a sequence of modes (shifts).
+
+The model of each mode between its switch times, and at each switch the state mapped by the physics of the
+method's coordinates.
 
 When clutches engage, their impulse acts along the new constraints' J_f^T, which J_x,new^T annihilates: the
 generalized momentum of the new coordinates is kept, M_q,new q+ = J_x,new^T M_bar x- with x- = J_x,old q-
@@ -19,7 +21,7 @@ import numpy as np
 
 from ..core import Topology, TopologyError, build_model, with_engagement
 from .linear import AnalysisError, Array, LinearModel, finite_floats, linear_model
-from .time import DEFAULT_POINTS, Signal, check_grid, propagate
+from .time import DEFAULT_POINTS, Signal, check_grid, default_horizon, propagate
 
 MAX_SEGMENTS = 64
 
@@ -35,6 +37,21 @@ class Switch:
 
 @dataclass
 class ShiftSimulation:
+    """A simulation through a sequence of modes of a shift table.
+
+    Attributes
+    ----------
+    t : ndarray
+        The sample times (s); each switch time twice (before, after).
+    outputs, states : dict of str to ndarray
+        Every output and every state (shaft speeds and torsions) at the samples.
+    segments : list of dict
+        Per mode entered: ``start``, ``end``, ``mode``, ``engaged``, ``dof``.
+    events : list of dict
+        Per switch: ``time``, ``from``, ``to``, ``applied``, ``released``, ``kinetic_energy_before_j``,
+        ``kinetic_energy_after_j``, ``energy_lost_j``.
+    """
+
     t: Array
     outputs: dict[str, Array]
     states: dict[str, Array]
@@ -42,6 +59,7 @@ class ShiftSimulation:
     events: list[dict[str, Any]]
 
     def to_dict(self) -> dict[str, object]:
+        """Return the simulation as JSON-ready data (docs/dynamics.md, the answer's ``shift``)."""
         return {
             "t": [float(v) for v in self.t],
             "outputs": {k: finite_floats(v) for k, v in self.outputs.items()},
@@ -52,7 +70,13 @@ class ShiftSimulation:
 
 
 def switches(topology: Topology, sequence: Sequence[Mapping[str, Any]]) -> list[Switch]:
-    """The sequence read and checked: times from 0 increasing, modes of the shift table, clutches of the drawing."""
+    """Read and check a sequence: times from 0 increasing, modes of the shift table, clutches of the drawing.
+
+    Raises
+    ------
+    AnalysisError
+        The first problem found, named.
+    """
     if not 1 <= len(sequence) <= MAX_SEGMENTS:
         raise AnalysisError(f"A shift sequence has 1 to {MAX_SEGMENTS} entries, not {len(sequence)}.")
     clutches = {c.id for c in topology.components if c.type == "clutch"}
@@ -89,6 +113,7 @@ def switches(topology: Topology, sequence: Sequence[Mapping[str, Any]]) -> list[
 
 
 def mode_model(topology: Topology, engaged: Sequence[str], label: str) -> LinearModel:
+    """Make the linear model of the drivetrain with the clutches ``engaged`` (an :class:`AnalysisError` if none)."""
     try:
         return linear_model(build_model(with_engagement(topology, engaged), symbolic=False))
     except TopologyError as exc:
@@ -97,15 +122,50 @@ def mode_model(topology: Topology, engaged: Sequence[str], label: str) -> Linear
 
 
 def simulate_shift(
-    topology: Topology,
+    drivetrain: Topology | LinearModel,
     sequence: Sequence[Mapping[str, Any]],
-    t_end: float,
+    t_end: float | None = None,
     inputs: Mapping[str, Signal] | None = None,
     points: int = DEFAULT_POINTS,
     initial_state: Mapping[str, float] | None = None,
 ) -> ShiftSimulation:
-    """Simulate through the modes of ``sequence`` (each ``{"time", "mode"}`` or ``{"time", "engaged"}``) up to
-    ``t_end``; inputs by id (torque inputs, and the torques of clutches while they slip; missing ones 0)."""
+    """Simulate through the modes of a sequence, each from its switch time to the next.
+
+    Parameters
+    ----------
+    drivetrain : Topology or LinearModel
+        The drivetrain (a linear model: the topology it was built from); each mode's model comes from it with
+        that mode's clutches engaged.
+    sequence : sequence of mapping
+        Each ``{"time", "mode"}`` (a name of the shift table) or ``{"time", "engaged": [clutch ids]}``; times from
+        0, increasing; at most 64.
+    t_end : float, optional
+        The end (s); default :func:`~gearspace.analysis.time.default_horizon` of the drivetrain as drawn.
+    inputs : mapping of str to Signal, optional
+        By input id: torque inputs, and the torques of clutches while they slip (missing ones 0).
+    points : int, default 1000
+        Samples from 0 to ``t_end`` (each switch time is added).
+    initial_state : mapping of str to float, optional
+        Values of some states of the first mode (default rest).
+
+    Returns
+    -------
+    ShiftSimulation
+
+    Raises
+    ------
+    AnalysisError
+        A bad sequence, a mode without a model, an input no mode has, a grid out of bounds.
+    """
+    if isinstance(drivetrain, LinearModel):
+        topology = drivetrain.model.topology
+        if t_end is None:
+            t_end = default_horizon(drivetrain, points)
+    else:
+        topology = drivetrain
+        if t_end is None:
+            t_end = default_horizon(linear_model(build_model(topology, symbolic=False)), points)
+    t_end = float(t_end)
     check_grid(t_end, points)
     plan = switches(topology, sequence)
     if plan[-1].time >= t_end:
@@ -193,7 +253,7 @@ def simulate_shift(
 
 
 def engage(linear: LinearModel, x_before: Array) -> Array:
-    """q+ of the new mode from the state x- before the switch: M_q q+ = J_x^T M_bar x-."""
+    """Find q+ of the new mode from the state x- before the switch: M_q q+ = J_x^T M_bar x- (the momentum kept)."""
     if not linear.coordinates:
         return np.zeros(0)
     M_bar = linear.M_bar

@@ -9,14 +9,13 @@ flexible shaft does not make it blow up (it is only resolved if the grid is fine
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
 import scipy.linalg
 
-from .eigen import Mode
 from .linear import AnalysisError, Array, LinearModel, finite_floats
 
 MAX_POINTS = 20000
@@ -28,9 +27,27 @@ SignalKind = Literal["constant", "step", "ramp", "sine", "table"]
 
 @dataclass(frozen=True)
 class Signal:
-    """An input signal: ``constant`` (value), ``step`` (value from ``time`` on), ``ramp`` (slope from
-    ``time`` on), ``sine`` (offset + amplitude sin(2 pi f t + phase)), ``table`` ((t, value) points, linear
-    between them, held before the first and after the last)."""
+    """An input signal of a simulation.
+
+    ``constant`` (value), ``step`` (value from ``time`` on), ``ramp`` (slope from ``time`` on), ``sine``
+    (offset + amplitude sin(2 pi f t + phase)), ``table`` ((t, value) points, linear between them, held before
+    the first and after the last); each kind reads only its own fields.
+
+    Attributes
+    ----------
+    kind : {"constant", "step", "ramp", "sine", "table"}
+        The signal's shape.
+    value : float
+        A constant's value, a step's height.
+    time : float
+        When a step or a ramp starts (s).
+    slope : float
+        A ramp's slope (per s).
+    amplitude, frequency_hz, phase_deg, offset : float
+        A sine's amplitude, frequency (Hz), phase (degrees) and offset.
+    points : tuple of (float, float)
+        A table's (t, value) points, in increasing time.
+    """
 
     kind: SignalKind
     value: float = 1.0
@@ -44,6 +61,20 @@ class Signal:
 
     @staticmethod
     def from_dict(data: Mapping[str, Any], name: str) -> Signal:
+        """Read a signal from its JSON form (docs/dynamics.md), checked.
+
+        Parameters
+        ----------
+        data : mapping
+            ``{"kind": ..., <the fields of that kind>}``.
+        name : str
+            The input it drives, for the messages.
+
+        Raises
+        ------
+        AnalysisError
+            An unknown kind or field, a number that is not finite, a table out of order.
+        """
         kind = data.get("kind")
         fields = {"constant": ("value",), "step": ("value", "time"), "ramp": ("slope", "time")}
         fields |= {"sine": ("amplitude", "frequency_hz", "phase_deg", "offset"), "table": ("points",)}
@@ -73,6 +104,13 @@ class Signal:
         return Signal(kind, **values)
 
     def sample(self, t: Array) -> Array:
+        """Return the signal's values at the times ``t``.
+
+        Parameters
+        ----------
+        t : ndarray
+            The times (s).
+        """
         if self.kind == "constant":
             return np.full_like(t, self.value)
         if self.kind == "step":
@@ -89,6 +127,24 @@ class Signal:
 
 @dataclass
 class TimeResponse:
+    """A step or impulse response, or a simulation.
+
+    Attributes
+    ----------
+    kind : str
+        "step", "impulse" or "simulation".
+    input : str or None
+        The input of a step or impulse.
+    t : ndarray
+        The sample times (s).
+    inputs, outputs : dict of str to ndarray
+        Every input's and output's values at the samples (NaN from where the response diverged).
+    states : dict of str to ndarray or None
+        Every state x = J_x q, when asked for.
+    final_value : dict of str to float or None
+        A step's final value per output (its DC gain; None where it does not settle).
+    """
+
     kind: str
     input: str | None
     t: Array
@@ -98,6 +154,7 @@ class TimeResponse:
     final_value: dict[str, float | None] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, object]:
+        """Return the response as JSON-ready data (docs/dynamics.md, the answer's ``time_response``)."""
         return {
             "kind": self.kind,
             "input": self.input,
@@ -109,23 +166,39 @@ class TimeResponse:
         }
 
 
-def default_horizon(modes: Sequence[Mode], points: int = DEFAULT_POINTS) -> float:
-    """Long enough to see the slowest decay settle (6 time constants) and ten periods of the slowest
-    oscillation, but no longer than ``points`` samples resolve the fastest oscillation (ten per period: a
-    drivetrain whose wheels take minutes to settle still shows its driveline shuffle); 10 s when every mode is
-    rigid; within 1 ms and 1,000 s."""
-    candidates = [6 * m.time_constant_s for m in modes if m.time_constant_s is not None]
-    candidates += [10 / m.frequency_hz for m in modes if m.kind == "oscillating"]
+def default_horizon(linear: LinearModel, points: int = DEFAULT_POINTS) -> float:
+    """Choose the time horizon of a response when none is given, from the model's modes.
+
+    Long enough to see the slowest decay settle (6 time constants) and ten periods of the slowest oscillation,
+    but no longer than ``points`` samples resolve the fastest oscillation (ten per period: a drivetrain whose
+    wheels take minutes to settle still shows its driveline shuffle); 10 s when every mode is rigid; within 1 ms
+    and 1,000 s.
+
+    Parameters
+    ----------
+    linear : LinearModel
+    points : int
+        The samples of the response.
+
+    Returns
+    -------
+    float
+        Seconds.
+    """
+    found = linear.modes()
+    candidates = [6 * m.time_constant_s for m in found if m.time_constant_s is not None]
+    candidates += [10 / m.frequency_hz for m in found if m.kind == "oscillating"]
     if not candidates:
         return 10.0
     horizon = max(candidates)
-    fastest = max((m.frequency_hz for m in modes if m.kind == "oscillating"), default=0.0)
+    fastest = max((m.frequency_hz for m in found if m.kind == "oscillating"), default=0.0)
     if fastest > 0:
         horizon = min(horizon, (points - 1) / (SAMPLES_PER_PERIOD * fastest))
     return float(np.clip(horizon, 1e-3, 1e3))
 
 
 def check_grid(t_end: float, points: int) -> None:
+    """Refuse a horizon or a number of samples out of bounds (:class:`AnalysisError`)."""
     if not (0 < t_end <= MAX_T_END) or not np.isfinite(t_end):
         raise AnalysisError(f"The time horizon must be more than 0 and at most {MAX_T_END:g} s, not {t_end:g}.")
     if not 2 <= points <= MAX_POINTS:
@@ -133,9 +206,11 @@ def check_grid(t_end: float, points: int) -> None:
 
 
 def propagate(linear: LinearModel, t: Array, u: Array, q0: Array) -> Array:
-    """q at every t (increasing, from t[0]) for inputs u (len(t) x inputs) linear between samples: the exact
-    first-order-hold discretization (the matrix exponential of [[A, B, 0], [0, 0, I], [0, 0, 0]] per distinct
-    step, as scipy.signal.lsim does), so any stiffness is stable."""
+    """Compute q at every t (increasing, from t[0]) for inputs u (len(t) x inputs) linear between samples.
+
+    The exact first-order-hold discretization (the matrix exponential of [[A, B, 0], [0, 0, I], [0, 0, 0]] per
+    distinct step, as scipy.signal.lsim does), so any stiffness is stable.
+    """
     n, m = linear.B.shape
     q = np.empty((len(t), n))
     q[0] = q0
@@ -169,19 +244,59 @@ def propagate(linear: LinearModel, t: Array, u: Array, q0: Array) -> Array:
 
 def time_response(
     linear: LinearModel,
-    modes: Sequence[Mode],
     kind: Literal["step", "impulse", "simulation"] = "step",
+    *,
     input: str | None = None,
     inputs: Mapping[str, Signal] | None = None,
     t_end: float | None = None,
     points: int = DEFAULT_POINTS,
     initial_state: Mapping[str, float] | None = None,
     states: bool = False,
-    dc_gain: np.ndarray | None = None,
 ) -> TimeResponse:
-    """The step or impulse response from one input (default the first), or a simulation with a signal per
-    input (missing ones 0), from an initial state (default rest), on ``points`` samples up to ``t_end``."""
-    horizon = default_horizon(modes, points) if t_end is None else float(t_end)
+    """Compute the step or impulse response from one input, or a simulation with a signal per input.
+
+    Exactly discretized (first-order hold, see the module). The default horizon comes from the model's modes and a
+    step's final values from :meth:`LinearModel.dc_gains`, both computed once per model (before issue 17 they were
+    arguments, ``modes`` and ``dc_gain``).
+
+    Parameters
+    ----------
+    linear : LinearModel
+    kind : {"step", "impulse", "simulation"}
+        A unit step of torque, a unit impulse (q jumps by B e_j at 0+), or the given signals.
+    input : str, optional
+        The input of a step or impulse (default the first).
+    inputs : mapping of str to Signal, optional
+        A simulation's signals by input id (missing ones 0).
+    t_end : float, optional
+        The horizon in s (default :func:`default_horizon`).
+    points : int, default 1000
+        2 to 20,000 samples from 0 to ``t_end``.
+    initial_state : mapping of str to float, optional
+        Values of some states (default rest); see :meth:`LinearModel.coordinates_from_states`.
+    states : bool, default False
+        Also every state x = J_x q.
+
+    Returns
+    -------
+    TimeResponse
+
+    Raises
+    ------
+    AnalysisError
+        An unknown kind or input, a model without inputs for a step, a grid out of bounds, an initial state that
+        breaks the constraints.
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> from gearspace import analysis
+    >>> lm = analysis.linear_model(gearspace.build_model(gearspace.example("paper_fig3"), symbolic=False))
+    >>> step = analysis.time_response(lm, "step", input="T_engine", t_end=10)
+    >>> round(float(step.outputs["n_wheel_L"][-1]), 4), round(step.final_value["n_wheel_L"], 4)
+    (-0.3596, -2.8504)
+    """
+    horizon = default_horizon(linear, points) if t_end is None else float(t_end)
     check_grid(horizon, points)
     t = np.linspace(0.0, horizon, points)
     u = np.zeros((points, len(linear.inputs)))
@@ -211,8 +326,9 @@ def time_response(
     final: dict[str, float | None] = {}
     if kind == "step" and chosen is not None:
         j = linear.inputs.index(chosen)
+        dc = linear.dc_gains()
         for i, name in enumerate(linear.outputs):
-            gain = None if dc_gain is None else dc_gain[i, j]
+            gain = None if dc is None else dc[i, j]
             final[name] = float(gain) if gain is not None and np.isfinite(gain) else None
     x = q @ linear.J_x.T if states else None
     return TimeResponse(

@@ -1,11 +1,14 @@
-"""The HTTP service. ``gearspace.api:app`` is the ASGI application (built on first access, so
-that worker processes importing this package do not build one)."""
+"""The HTTP service.
+
+``gearspace.api:app`` is the ASGI application (built on first access, so that worker processes importing this
+package do not build one).
+"""
 
 from __future__ import annotations
 
 from typing import Any
 
-from .service import create_app
+from .main import create_app
 from .settings import Settings
 
 __all__ = ["Settings", "app", "create_app"]

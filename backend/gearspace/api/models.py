@@ -1,8 +1,12 @@
 """Response bodies, as pydantic models: they document the API in the OpenAPI spec.
 
 Request bodies are topology documents; their schema is the shared JSON Schema itself
-(``shared-schema/topology.schema.json``), put into the spec by ``create_app`` (gearspace.api.service).
+(``shared-schema/topology.schema.json``), put into the spec by ``gearspace.api.openapi``.
 """
+
+# A model's docstring becomes its schema's description in the spec (shared-schema/openapi.json): the models
+# document themselves with their fields' descriptions instead, and need no docstring.
+# ruff: noqa: D101
 
 from __future__ import annotations
 
@@ -181,6 +185,32 @@ class ModesResponse(BaseModel):
     shift_elements: list[str] = Field(description="every clutch (brakes are clutches to a grounded shaft)")
     shafts: list[str] = Field(description="the rows of every mode's speeds")
     modes: list[ModeOut]
+    steps: list[StepOut] = Field(description="between consecutive forward gears of the table, ordered by ratio")
+    spread: QuantityOut | None = Field(description="largest forward ratio / smallest")
+    warnings: list[DiagnosticOut]
+
+
+class GearOut(ModeOut):
+    """A gear of the shift table (a row: the clutches engaged), analyzed."""
+
+    name: str = Field(description="the shift table's name; for an enumerated combination the engaged ids joined by +")
+    engaged: list[str] = Field(description="the clutches engaged in the gear; every other one is open")
+    source: Literal["table", "given", "enumerated", "drawing"] = Field(
+        description="the shift table, the enumeration, or (no gears listed) the drawing's own engagement, 'as drawn'"
+    )
+    model: ModelResponse | None = Field(None, description="with ?models=true: the gear's state-space model")
+    model_errors: list[DiagnosticOut] | None = Field(None, description="with ?models=true: why the gear has no model")
+
+
+class ShiftTableResponse(BaseModel):
+    """The transmission's shift-table analysis (POST /api/v1/shift-table): ModesResponse with ``gears`` for
+    ``modes``."""  # noqa: D205, D209 (this text is the schema's description in the spec)
+
+    input: str
+    output: str
+    shift_elements: list[str] = Field(description="every clutch (brakes are clutches to a grounded shaft)")
+    shafts: list[str] = Field(description="the rows of every gear's speeds")
+    gears: list[GearOut]
     steps: list[StepOut] = Field(description="between consecutive forward gears of the table, ordered by ratio")
     spread: QuantityOut | None = Field(description="largest forward ratio / smallest")
     warnings: list[DiagnosticOut]

@@ -9,6 +9,8 @@ from typing import Annotated
 from pydantic import Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
+from ..data import SCHEMA_DIR
+
 REPOSITORY = Path(__file__).resolve().parents[3]
 
 
@@ -24,6 +26,9 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(1024 * 1024, ge=1024)
     max_components: int = Field(500, ge=1)
     cache_size: int = Field(128, ge=0, description="models and validations kept (0: no cache)")
+    cache_bytes: int = Field(
+        256 * 2**20, ge=0, description="bytes of memory the cached answers may hold together (0: no cache)"
+    )
     worker_memory_mb: int | None = Field(
         None, ge=32, description="resident memory of one worker, MB; default: 75% of the machine's memory / workers"
     )
@@ -33,7 +38,8 @@ class Settings(BaseSettings):
         default_factory=list, description="allowed origins; empty: CORS closed"
     )
     log_level: str = "info"
-    schema_dir: Path = REPOSITORY / "shared-schema"
+    # the package's own copy (gearspace/data/), so that an installed service needs no checkout
+    schema_dir: Path = SCHEMA_DIR
     editor_dir: Path = REPOSITORY / "frontend" / "dist"
 
     @model_validator(mode="after")

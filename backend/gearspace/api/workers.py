@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import logging
 import multiprocessing
 import os
@@ -42,6 +43,8 @@ import socket
 import struct
 from multiprocessing.process import BaseProcess
 from typing import Any
+
+from gearspace.core.gc_pause import cyclic_gc_paused
 
 from .errors import current_request_id
 
@@ -55,6 +58,8 @@ _PAGE = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
 
 
 class ComputationTimeout(Exception):
+    """A job ran past the time limit (``limit`` seconds); its worker was stopped."""
+
     def __init__(self, limit: float) -> None:
         super().__init__(f"computation exceeded {limit:g} s")
         self.limit = limit
@@ -120,6 +125,10 @@ def _serve(sock: socket.socket, warm_up: dict[str, Any] | None, memory_limit: in
         from gearspace.api import jobs
 
         jobs.warm_up(warm_up)
+        # What the engine holds from now on (modules, sympy's tables, the warm-up's caches) is never garbage: out
+        # of the collector's sight, so that a collection of the oldest generation does not walk it every time.
+        gc.collect()
+        gc.freeze()
         _cap_data_segment(memory_limit)
         _send_frame(sock, pickle.dumps(("ready", None)))
         while True:
@@ -127,24 +136,60 @@ def _serve(sock: socket.socket, warm_up: dict[str, Any] | None, memory_limit: in
             if frame is None:
                 return
             kind, payload = pickle.loads(frame)
-            try:
-                reply: tuple[str, Any] = ("ok", jobs.answer(kind, payload))
-                data = pickle.dumps(reply, protocol=pickle.HIGHEST_PROTOCOL)
-            except MemoryError:
-                os._exit(MEMORY_EXIT)  # the parent reports the memory limit and replaces this worker
-            except Exception as exc:  # report, keep serving
-                data = pickle.dumps(("error", f"{type(exc).__name__}: {exc}"))
-            _send_frame(sock, data)
+            # The job pauses the cyclic garbage collector (it allocates millions of objects); the collection that
+            # follows the pause takes milliseconds with a large young generation. Paused until the reply is sent,
+            # it runs before this worker waits for its next job instead of before the client gets its answer.
+            with cyclic_gc_paused():
+                try:
+                    data = pickle.dumps(job_reply(kind, payload), protocol=pickle.HIGHEST_PROTOCOL)
+                except MemoryError:
+                    os._exit(MEMORY_EXIT)  # the parent reports the memory limit and replaces this worker
+                except Exception as exc:  # a reply that cannot be pickled: report, keep serving
+                    data = pickle.dumps(("error", f"{type(exc).__name__}: {exc}"))
+                _send_frame(sock, data)
+            _collect_young()
     except MemoryError:
         os._exit(MEMORY_EXIT)
     except (KeyboardInterrupt, BrokenPipeError, ConnectionResetError):
         return  # the server is stopping
 
 
+def _collect_young() -> None:
+    """Collect the young generations now (after the job's reply), if the job's allocations call for it.
+
+    Left to the collector it would run at the first allocation of the next job. The oldest generation stays
+    automatic (its collection is rare and also waits for a quarter of the old objects to be new).
+    """
+    counts, thresholds = gc.get_count(), gc.get_threshold()
+    if counts[1] > thresholds[1]:
+        gc.collect(1)
+    elif counts[0] > thresholds[0]:
+        gc.collect(0)
+
+
+def job_reply(kind: str, payload: dict[str, Any]) -> tuple[str, Any]:
+    """What a worker replies to a job: ``("ok", its answer)`` (``jobs.answer``), or ``("error", text)``.
+
+    An exception is a bug: ``WorkerPool.run`` raises the text as WorkerFailed. A MemoryError propagates (the worker
+    exits).
+    """
+    from gearspace.api import jobs
+
+    try:
+        return ("ok", jobs.answer(kind, payload))
+    except MemoryError:
+        raise
+    except Exception as exc:  # report, keep serving
+        return ("error", f"{type(exc).__name__}: {exc}")
+
+
 def _cap_data_segment(limit: int | None) -> None:
-    """Cap this worker's data segment (private writable memory, reserved or touched) at what it has now, warmed
-    up, plus its remaining headroom under ``limit`` and a margin: the parent's watch of the resident memory stops
-    it first, at ``limit``, unless memory grows faster than the watch looks."""
+    """Cap this worker's data segment (private writable memory, reserved or touched) below ``limit`` bytes.
+
+    The cap is what the warmed-up worker has now, plus its remaining headroom under ``limit`` and a margin: the
+    parent's watch of the resident memory stops it first, at ``limit``, unless memory grows faster than the watch
+    looks.
+    """
     if limit is None:
         return
     status = _proc_status("self")
@@ -207,6 +252,23 @@ class _Worker:
 
 
 class WorkerPool:
+    """The worker processes that compute the service's jobs, each job in one worker, within time and memory limits.
+
+    Parameters
+    ----------
+    size
+        The number of workers.
+    timeout
+        The time limit of a job in seconds.
+    queue_timeout
+        How long a job may wait for a free worker before PoolBusy, in seconds (None: twice ``timeout``, long
+        enough for every worker to finish one job at the limit).
+    memory_limit_mb
+        The memory limit of a worker in MiB (None: no limit).
+    warm_up
+        The document a new worker computes before it takes jobs (None: a built-in one).
+    """
+
     def __init__(
         self,
         size: int,
@@ -232,9 +294,11 @@ class WorkerPool:
 
     @property
     def memory_limit(self) -> int | None:
+        """The memory limit of a worker in bytes (None: no limit)."""
         return None if self.memory_limit_mb is None else self.memory_limit_mb * 2**20
 
     async def start(self) -> None:
+        """Start the workers, on the running event loop."""
         self._idle = asyncio.Queue()  # bound to the running event loop
         self._closed = False
         await asyncio.gather(*(self._add_worker() for _ in range(self.size)))
@@ -250,18 +314,23 @@ class WorkerPool:
 
     @property
     def idle(self) -> int:
+        """The number of workers free for a job."""
         return self._idle.qsize()
 
     @property
     def alive(self) -> int:
+        """The number of worker processes alive."""
         return sum(1 for w in self._all if w.process.is_alive())
 
     async def run(self, kind: str, payload: dict[str, Any], request_id: str | None = None) -> Any:
-        """Run a job in a worker. Raises ComputationTimeout past the time limit, ComputationTooLarge past the memory
-        limit, WorkerDied when the worker died and so did the one that took the job again, WorkerFailed when the job
-        raised, PoolBusy when no worker is free in time. Cancelling it (a client that left) stops the worker.
+        """Run a job in a worker and return its answer.
 
-        ``request_id`` (default: the request being served) goes into the log lines about the job."""
+        Raises ComputationTimeout past the time limit, ComputationTooLarge past the memory limit, WorkerDied when the
+        worker died and so did the one that took the job again, WorkerFailed when the job raised, PoolBusy when no
+        worker is free in time. Cancelling it (a client that left) stops the worker.
+
+        ``request_id`` (default: the request being served) goes into the log lines about the job.
+        """
         rid = request_id if request_id is not None else current_request_id()
         extra = {"request_id": rid}
         frame = pickle.dumps((kind, payload), protocol=pickle.HIGHEST_PROTOCOL)
@@ -346,7 +415,9 @@ class WorkerPool:
         self, worker: _Worker, frame: bytes | None, limit: float, request_id: str | None = None
     ) -> tuple[str, Any]:
         """Send ``frame`` (if any) and read the worker's reply whole, within ``limit`` seconds, watching its memory.
-        Raises ComputationTimeout, ComputationTooLarge or _Crashed; the caller replaces the worker then."""
+
+        Raises ComputationTimeout, ComputationTooLarge or _Crashed; the caller replaces the worker then.
+        """
         loop = asyncio.get_running_loop()
         deadline = loop.time() + limit
         talk = asyncio.ensure_future(self._talk(worker, frame))

@@ -1,11 +1,17 @@
-"""The Gearspace engine: pure computation (sympy, numpy), no web framework, no I/O beyond files."""
+"""The Gearspace engine: pure computation (sympy, python-flint, numpy).
+
+It has no web framework, no I/O but reading a document's file, and no child process. The packages above it
+build on it, and it uses none of them: the file formats and the C compiler of an FMU are :mod:`gearspace.export`,
+which registers what ``Model.export`` and ``Model.to_control`` call in
+:mod:`gearspace.core.exporters`; the analyses and the service are above it too.
+"""
 
 from .assembly import Input, Output, State
+from .build import build_model, load, validate
 from .diagnostics import Code, Diagnostic, Severity, TopologyError
 from .matrix import LabeledMatrix
 from .migrate import migrate
-from .model import MATRIX_NAMES, Model, build_model, load, validate
-from .modes import ModeAnalysis, ModeResult, Quantity, SpeedRelation, Step, analyze_modes, with_engagement
+from .model import MATRIX_NAMES, Model
 from .topology import (
     SCHEMA_VERSION,
     Clutch,
@@ -22,6 +28,7 @@ from .topology import (
     Topology,
     TorqueInput,
     TorsionSensor,
+    with_engagement,
 )
 
 __all__ = [
@@ -35,27 +42,21 @@ __all__ = [
     "Ground",
     "Input",
     "LabeledMatrix",
-    "ModeAnalysis",
-    "ModeResult",
     "Model",
     "Output",
     "Parameter",
     "PlanetaryGear",
-    "Quantity",
     "RigidShaft",
     "Severity",
     "ShiftMode",
     "ShiftTable",
-    "SpeedRelation",
     "SpeedSensor",
     "SpurGear",
     "State",
-    "Step",
     "Topology",
     "TopologyError",
     "TorqueInput",
     "TorsionSensor",
-    "analyze_modes",
     "build_model",
     "load",
     "migrate",

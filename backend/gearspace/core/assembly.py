@@ -94,6 +94,18 @@ class Output:
 
 @dataclass(frozen=True)
 class Constraint:
+    """One row of the constraint Jacobian J_f: a linear relation ``sum_j c_j x_j = 0`` between states.
+
+    Attributes
+    ----------
+    label : str
+        The row's label: the component's id, with ``:k`` for the k-th row of a planetary set.
+    component : str
+        The id of the component that makes the row.
+    coefficients : dict of int to Element
+        The nonzero coefficients, by state index.
+    """
+
     label: str  # the component id, with ":k" for the k-th row of a planetary set
     component: str
     coefficients: dict[int, Element]  # state index -> coefficient
@@ -101,6 +113,20 @@ class Constraint:
 
 @dataclass
 class StepOne:
+    """What Step I gives: the sparse equations of free motion and the constraint rows.
+
+    Attributes
+    ----------
+    states, inputs, outputs : list
+        The :class:`State`, :class:`Input` and :class:`Output` objects, in the orders of the module docstring.
+    mass : list of Element
+        The diagonal of M_bar (inertias for speeds, 1 for torsions).
+    A_bar, B_bar, C_bar : Sparse
+        The free-motion matrices, ``{(row, col): entry}``.
+    constraints : list of Constraint
+        The rows of J_f.
+    """
+
     states: list[State]
     inputs: list[Input]
     outputs: list[Output]
@@ -112,10 +138,18 @@ class StepOne:
 
     @property
     def state_index(self) -> dict[str, int]:
+        """The index of each state in x, by shaft id."""
         return {s.id: i for i, s in enumerate(self.states)}
 
 
 def order_states(topology: Topology) -> list[State]:
+    """The states of x in their order: ``state_priority`` first, then rigid, then flexible shafts.
+
+    Parameters
+    ----------
+    topology : Topology
+        A checked drivetrain.
+    """
     shafts = {c.id: c for c in topology if isinstance(c, (RigidShaft, FlexibleShaft))}
     ordered = list(topology.state_priority)
     ordered += [c.id for c in topology.of_type(RigidShaft) if c.id not in topology.state_priority]
@@ -126,6 +160,25 @@ def order_states(topology: Topology) -> list[State]:
 
 
 def assemble(topology: Topology, ar: Arithmetic) -> StepOne:
+    """Step I: the equations of free motion (eqs. 11-14) and the constraint rows (eqs. 15-28).
+
+    Parameters
+    ----------
+    topology : Topology
+        A checked drivetrain.
+    ar : Arithmetic
+        The arithmetic of the entries (symbolic or numeric).
+
+    Returns
+    -------
+    StepOne
+        The sparse M_bar, A_bar, B_bar, C_bar and J_f with their row and column labels.
+
+    Raises
+    ------
+    ValueError
+        In numeric arithmetic, when a parameter the equations need has no value.
+    """
     states = order_states(topology)
     index = {s.id: i for i, s in enumerate(states)}
 
@@ -185,9 +238,20 @@ def assemble(topology: Topology, ar: Arithmetic) -> StepOne:
 
 
 def constraint_rows(topology: Topology, ar: Arithmetic, index: dict[str, int]) -> list[Constraint]:
-    """The rows of J_f over the states ``index`` (shaft id -> column): grounds, spur gears,
-    planetary sets, engaged clutches, each in document order. Only teeth counts enter, so the
-    transmission analysis (core/modes.py) runs this without inertias or stiffnesses."""
+    """The rows of J_f: grounds, spur gears, planetary sets, engaged clutches, each in document order.
+
+    Only teeth counts enter, so the transmission analysis (:mod:`gearspace.transmission`) runs this
+    without inertias or stiffnesses.
+
+    Parameters
+    ----------
+    topology : Topology
+        A checked drivetrain.
+    ar : Arithmetic
+        The arithmetic of the coefficients.
+    index : dict of str to int
+        The column of each rigid shaft's speed, by shaft id.
+    """
     constraints: list[Constraint] = []
     for g in topology.of_type(Ground):
         constraints.append(Constraint(g.id, g.id, {index[g.shaft]: ar.one}))  # eq. 15

@@ -1,8 +1,8 @@
-"""Diagnostics found by computing, not by reading the document (that is ``parse.py``): planetary
-teeth that do not fit, redundant constraints, locked shafts, a fully locked drivetrain,
-ineffective planetary sets, a singular mass matrix, a structure that depends on the values,
-and symbols without values. :func:`gearspace.build_model` collects them
-(``core/model.py``).
+"""Diagnostics found by computing, not by reading the document (that is :mod:`gearspace.core.parse`).
+
+Planetary teeth that do not fit, redundant constraints, locked shafts, a fully locked drivetrain,
+ineffective planetary sets, a singular mass matrix, a structure that depends on the values, and
+symbols without values. :func:`gearspace.build_model` collects them (``core/model.py``).
 """
 
 from __future__ import annotations
@@ -49,8 +49,20 @@ def value_warnings(topology: Topology, values: Mapping[str, sympy.Rational | Non
 
 
 def structure_diagnostics(topology: Topology, one: StepOne, two: StepTwo, arithmetic: Arithmetic) -> list[Diagnostic]:
-    """What Step II found about the structure: redundant constraints, locked shafts, a fully
-    locked drivetrain, ineffective planetary sets, and singular mass matrices (errors)."""
+    """What Step II found about the structure of the drivetrain.
+
+    Redundant constraints, locked shafts, a fully locked drivetrain and ineffective planetary sets
+    are warnings; singular mass matrices are errors.
+
+    Parameters
+    ----------
+    topology : Topology
+        The drivetrain.
+    one, two : StepOne, StepTwo
+        Its Step I and Step II in ``arithmetic``.
+    arithmetic : Arithmetic
+        The arithmetic of the two steps (the permanently locked shafts are found in it again).
+    """
     out: list[Diagnostic] = []
     index_of = {c.id: i for i, c in enumerate(topology.components)}
     for red in two.redundancies:
@@ -133,8 +145,15 @@ def singular_mass_matrix(one: StepOne, singularity: Singularity) -> Diagnostic:
 
 
 def value_dependent_structure(sym_one: StepOne, sym_two: StepTwo, num_two: StepTwo) -> Diagnostic:
-    """The warning when the constraints' rank at the values differs from their symbolic rank
-    (the symbolic pass's Step I and II, and the numeric pass's Step II)."""
+    """The warning when the constraints' rank at the values differs from their symbolic rank.
+
+    Parameters
+    ----------
+    sym_one, sym_two : StepOne, StepTwo
+        The symbolic pass's Step I and Step II.
+    num_two : StepTwo
+        The numeric pass's Step II.
+    """
     components = sorted({c.component for c in sym_one.constraints})
     return warning(
         Code.VALUE_DEPENDENT_STRUCTURE,

@@ -14,6 +14,8 @@ from typing import Any
 
 
 class Severity(StrEnum):
+    """How much a diagnostic matters: an error stops the computation, a warning does not."""
+
     ERROR = "error"  # stops the computation
     WARNING = "warning"  # the model is computed, but look here
 
@@ -45,7 +47,7 @@ class Code(StrEnum):
     # Parameters
     MISSING_PARAMETER = "missing_parameter"
     INVALID_PARAMETER = "invalid_parameter"
-    INVALID_SYMBOL_NAME = "invalid_symbol_name"
+    INVALID_SYMBOL_NAME = "invalid_symbol_name"  # not the schema's pattern, or a Python keyword (lambda, None, ...)
     NEGATIVE_PARAMETER = "negative_parameter"
     NONPOSITIVE_STIFFNESS = "nonpositive_stiffness"
     INVALID_TEETH_COUNT = "invalid_teeth_count"
@@ -60,7 +62,7 @@ class Code(StrEnum):
     UNKNOWN_CLUTCH = "unknown_clutch"
     NOT_A_CLUTCH = "not_a_clutch"
     DUPLICATE_MODE = "duplicate_mode"
-    TOO_MANY_MODES = "too_many_modes"  # more clutches than analyze_modes enumerates
+    TOO_MANY_MODES = "too_many_modes"  # more clutches than analyze_shift_table enumerates
     # Layout (editor only)
     INVALID_LAYOUT = "invalid_layout"
     # Model (found while computing)
@@ -83,6 +85,22 @@ class Code(StrEnum):
 
 @dataclass(frozen=True)
 class Diagnostic:
+    """One finding about a topology: an error that stops the computation, or a warning.
+
+    Attributes
+    ----------
+    code : Code
+        The stable, machine-readable kind of finding.
+    severity : Severity
+        Error or warning.
+    message : str
+        What is wrong and what to do, for people.
+    components : tuple of str
+        The ids of the components involved (the editor outlines them).
+    path : str
+        A JSON pointer into the document (``""``: the whole document).
+    """
+
     code: Code
     severity: Severity
     message: str
@@ -91,9 +109,11 @@ class Diagnostic:
 
     @property
     def is_error(self) -> bool:
+        """Whether the diagnostic is an error."""
         return self.severity is Severity.ERROR
 
     def to_dict(self) -> dict[str, object]:
+        """The diagnostic as JSON, the way the service answers it."""
         return {
             "code": self.code.value,
             "severity": self.severity.value,
@@ -104,10 +124,12 @@ class Diagnostic:
 
 
 def error(code: Code, message: str, components: Iterable[str] = (), path: str = "") -> Diagnostic:
+    """An error diagnostic (the fields as in :class:`Diagnostic`)."""
     return Diagnostic(code, Severity.ERROR, message, tuple(components), path)
 
 
 def warning(code: Code, message: str, components: Iterable[str] = (), path: str = "") -> Diagnostic:
+    """A warning diagnostic (the fields as in :class:`Diagnostic`)."""
     return Diagnostic(code, Severity.WARNING, message, tuple(components), path)
 
 
@@ -166,6 +188,7 @@ class TopologyError(ValueError):
 
     @property
     def errors(self) -> list[Diagnostic]:
+        """The diagnostics of severity ``error``."""
         return [d for d in self.diagnostics if d.is_error]
 
     def __str__(self) -> str:

@@ -5,7 +5,7 @@ Entries are stored sparse because drivetrain matrices are: a chain of 10,000 sha
 text and LaTeX) are built on first use and cached.
 
 Symbolic entries are small sympy expressions (Step I, J_x, C) or, for the products of Step II,
-:class:`~gearspace.core.fields.RationalFunction` values kept in FLINT: their text is printed
+:class:`~gearspace.core.domains.RationalFunction` values kept in FLINT: their text is printed
 from the polynomials (:mod:`gearspace.core.printing`) and their sympy form built only on demand.
 """
 
@@ -21,11 +21,12 @@ import scipy.sparse
 import sympy
 from sympy.polys.domains import QQ
 
-from .fields import RationalFunction
+from .domains import RationalFunction
 from .printing import SYMBOLIC_FORMS, Definition, Style, SymbolicForm, Text, entry_text
 
 
 def to_sympy(entry: Any) -> sympy.Expr:
+    """A symbolic entry as a sympy expression (a FLINT-held :class:`RationalFunction` converted, others as they are)."""
     return entry.to_sympy() if isinstance(entry, RationalFunction) else entry
 
 
@@ -66,7 +67,7 @@ class LabeledMatrix:
     Examples
     --------
     >>> import gearspace, numpy as np
-    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+    >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
     >>> model.M_q
     LabeledMatrix('M_q', 4x4, rows=['w1', 'w4', 'w5', 'fs'], cols=['w1', 'w4', 'w5', 'fs'])
     >>> model.M_q.entry("w1", "w1")
@@ -114,7 +115,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.symbolic[3, 0]
+        >>> gearspace.build_model(gearspace.example("paper_fig3")).J_x.symbolic[3, 0]
         -z_ip/z_is
         """
         if self.symbolic_entries is None:
@@ -134,7 +135,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.exact[3, 0]
+        >>> gearspace.build_model(gearspace.example("paper_fig3")).J_x.exact[3, 0]
         -13/41
         """
         if self.exact_entries is None:
@@ -155,7 +156,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.numeric[3]
+        >>> gearspace.build_model(gearspace.example("paper_fig3")).J_x.numeric[3]
         array([-0.31707317,  0.        ,  0.        ,  0.        ])
         """
         if self.exact_entries is None:
@@ -198,7 +199,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> J_x = gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.sparse
+        >>> J_x = gearspace.build_model(gearspace.example("paper_fig3")).J_x.sparse
         >>> J_x.shape, J_x.nnz, float(J_x[3, 0])
         ((6, 4), 7, -0.3170731707317073)
         """
@@ -235,7 +236,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
         >>> model.J_x.entries()[-1], model.J_x.entries("symbolic")[-1]
         ((5, 3, 1), (5, 3, '1'))
         >>> model.J_x.entries("numeric")[3]
@@ -254,8 +255,25 @@ class LabeledMatrix:
         return [(i, j, v if isinstance(v, sympy.Basic) else QQ.to_sympy(v)) for (i, j), v in nonzero]
 
     def sparse_texts(self, form: SymbolicForm = "compact") -> list[tuple[int, int, Text]] | None:
-        """The nonzero symbolic entries as ``(row, column, Text)``, row by row, in the given symbolic form
-        (as :meth:`texts`, without building the dense grid of zeros); ``None`` without a symbolic model."""
+        """The nonzero symbolic entries as ``(row, column, Text)``, row by row.
+
+        As :meth:`texts` gives them, without building the dense grid of zeros.
+
+        Parameters
+        ----------
+        form : {"compact", "expanded"}
+            The symbolic form of the texts.
+
+        Returns
+        -------
+        list of (int, int, Text) or None
+            ``None`` without a symbolic model.
+
+        Raises
+        ------
+        ValueError
+            When ``form`` is not one of the symbolic forms.
+        """
         if self.symbolic_entries is None:
             return None
         if form not in SYMBOLIC_FORMS:
@@ -276,8 +294,13 @@ class LabeledMatrix:
         return out
 
     def format_for(self, format: MatrixFormat = "auto") -> Literal["dense", "sparse"]:
-        """The format :meth:`to_dict` writes for ``format``: ``auto`` is sparse for more than
-        :data:`SPARSE_ABOVE` (10,000) entries (rows x cols), else dense.
+        """The format :meth:`to_dict` writes for ``format``: dense or sparse.
+
+        Parameters
+        ----------
+        format : {"auto", "dense", "sparse"}
+            The format asked for; ``auto`` is sparse for more than :data:`SPARSE_ABOVE` (10,000)
+            entries (rows x cols), else dense.
 
         Raises
         ------
@@ -367,7 +390,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
         >>> model.A.symbolic_strings()[0][0]
         '(-d*z_ip**2 - d_1*z_is**2 - d_2*z_ip**2)/Delta_1'
         >>> model.A.symbolic_strings("expanded")[0][0]
@@ -412,14 +435,16 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> print(gearspace.build_model("shared-schema/examples/paper_fig3.json").C.latex)
+        >>> print(gearspace.build_model(gearspace.example("paper_fig3")).C.latex)
         \left[\begin{matrix}1 & 0 & 0 & 0\\0 & 1 & 0 & 0\\0 & 0 & 1 & 0\end{matrix}\right]
         """
         return self.latex_of("compact")
 
     def _repr_latex_(self) -> str | None:
-        """How a notebook (Jupyter, IPython) shows the matrix: its LaTeX, symbolic if computed, else
-        the numbers; ``None`` (the repr is shown) beyond LATEX_DISPLAY_LIMIT rows or columns."""
+        """How a notebook (Jupyter, IPython) shows the matrix: its LaTeX, symbolic if computed, else the numbers.
+
+        ``None`` (the repr is shown) beyond LATEX_DISPLAY_LIMIT rows or columns.
+        """
         if max(self.shape, default=0) > LATEX_DISPLAY_LIMIT:
             return None
         latex = self.latex
@@ -458,7 +483,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> data = gearspace.build_model("shared-schema/examples/paper_fig3.json").J_x.to_dict(format="sparse")
+        >>> data = gearspace.build_model(gearspace.example("paper_fig3")).J_x.to_dict(format="sparse")
         >>> data["format"], data["numeric"]["shape"], data["numeric"]["entries"][:2]
         ('sparse', [6, 4], [[0, 0, 1.0], [1, 1, 1.0]])
         """
@@ -508,7 +533,7 @@ class LabeledMatrix:
         Examples
         --------
         >>> import gearspace
-        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
         >>> model.J_x.entry("w2", "w1")
         -z_ip/z_is
         >>> model.J_x.entry("w9", "w1")
@@ -543,7 +568,7 @@ def _abbreviated(labels: tuple[str, ...], limit: int) -> str:
 
 
 def _abbreviated_list(labels: tuple[str, ...], limit: int = 4) -> str:
-    """ "['a', 'b']" or, past ``limit`` labels, "['a', 'b', ..., 'z']"."""
+    """The labels as "['a', 'b']" or, past ``limit`` labels, "['a', 'b', ..., 'z']"."""
     if len(labels) <= limit:
         return repr(list(labels))
     return "[" + ", ".join([*(repr(x) for x in labels[: limit - 2]), "...", repr(labels[-1])]) + "]"

@@ -1,32 +1,19 @@
-"""The library entry points: :func:`load`, :func:`validate` and :func:`build_model`."""
+"""The model: the matrices of the method with their labels, printed forms and summaries."""
 
 from __future__ import annotations
 
-import dataclasses
-import gc
-import json
-from collections.abc import Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from os import PathLike
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import sympy
 
-from .arithmetic import NumericArithmetic, SymbolicArithmetic
-from .assembly import Input, Output, State, StepOne, assemble
-from .computed_diagnostics import (
-    missing_values,
-    singular_mass_matrix,
-    structure_diagnostics,
-    value_dependent_structure,
-    value_warnings,
-)
-from .diagnostics import Code, Diagnostic, TopologyError, error
-from .fields import Factored, RationalFunction
+from .assembly import Input, Output, State
+from .diagnostics import Diagnostic
+from .exporters import ExportedFile, export_model, model_to_control
+from .gc_pause import cyclic_gc_paused
 from .matrix import MATRIX_FORMATS, LabeledMatrix, MatrixFormat
-from .parse import parse_topology, symbol_values
 from .printing import (
     SYMBOLIC_FORMS,
     Definition,
@@ -35,16 +22,13 @@ from .printing import (
     SymbolicForm,
     Term,
     Text,
-    _polynomials,
     definition_product_text,
+    polynomial_printer,
 )
-from .reduction import StepTwo, reduce
-from .topology import PlanetaryGear, SpurGear, Topology
+from .topology import Topology
 
 if TYPE_CHECKING:
     import control
-
-    from .export import Export, ExportFormat
 
 MATRIX_NAMES = ("M_bar", "A_bar", "B_bar", "C_bar", "J_f", "J_x", "M_q", "A_q", "B_q", "A", "B", "C", "D")
 Source = Topology | Mapping[str, Any] | str | PathLike[str]
@@ -85,7 +69,7 @@ class Model:
     Examples
     --------
     >>> import gearspace
-    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+    >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
     >>> model.coordinates, model.dof
     (('w1', 'w4', 'w5', 'fs'), 4)
     >>> model.A.shape, model["B"].cols
@@ -183,7 +167,7 @@ class Model:
         Examples
         --------
         >>> import gearspace
-        >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
+        >>> model = gearspace.build_model(gearspace.example("paper_fig3"))
         >>> [(d["name"], d["symbolic"], d["coordinates"]) for d in model.definition_texts()][0]
         ('Delta_1', 'J_1*z_is**2 + J_2*z_ip**2', ['w1'])
         """
@@ -239,69 +223,60 @@ class Model:
         Examples
         --------
         >>> import gearspace, json
-        >>> data = gearspace.build_model("shared-schema/examples/paper_fig3.json").to_dict("expanded")
+        >>> data = gearspace.build_model(gearspace.example("paper_fig3")).to_dict("expanded")
         >>> data["dof"], data["definitions"], len(json.dumps(data)) > 1000
         (4, [], True)
         """
         if format not in MATRIX_FORMATS:
             raise ValueError(f"format must be one of {', '.join(MATRIX_FORMATS)}, not {format!r}")
-        with _cyclic_gc_paused():  # millions of new lists for a large dense answer (a sparse one: its nonzeros)
+        with cyclic_gc_paused():  # millions of new lists for a large dense answer (a sparse one: its nonzeros)
             return self._to_dict(symbolic_form, format)
 
-    def export(self, format: ExportFormat) -> Export:
-        """The model as a file for another tool: a python-control script, a MATLAB/GNU Octave script, JSON, an
-        FMI 2.0 Model Exchange FMU (``fmu``: bytes in ``data``), a Modelica package (``modelica``) or a LaTeX
-        document (``latex``).
+    def export(self, format: str) -> ExportedFile:
+        """The model as a file for another tool (python-control, MATLAB/Octave, JSON, FMU, Modelica, LaTeX).
+
+        This is :func:`gearspace.export.export`, which see for the :class:`~gearspace.export.Export` it
+        returns and the exceptions (:class:`~gearspace.export.MissingValues` for symbols without a value, ...).
 
         Parameters
         ----------
-        format : {"python-control", "matlab", "json", "fmu", "modelica", "latex"}
-            See :func:`gearspace.core.export.export`: each script leaves the system in ``sys_model``, a
-            function of the parameters where they are symbols; ``json`` is :meth:`to_dict` (dense).
+        format : str
+            One of :data:`gearspace.export.EXPORT_FORMATS`: ``"python-control"``, ``"matlab"``, ``"json"``,
+            ``"fmu"``, ``"modelica"`` or ``"latex"``.
 
         Returns
         -------
-        Export
-            ``text``, ``media_type`` and ``file_name`` (from the document's name, or ``model``); ``content`` is
-            the file's bytes (for ``fmu``, ``data``; its ``text`` is empty).
+        ExportedFile
+            The file: its text or bytes, media type and file name.
 
         Raises
         ------
-        ValueError
-            For an unknown format, or a script of a model whose symbols lack values (named).
+        RuntimeError
+            When no export formats are registered (:mod:`gearspace.export` was not imported).
 
         Examples
         --------
         >>> import gearspace
-        >>> out = gearspace.build_model("shared-schema/examples/paper_fig3.json").export("python-control")
+        >>> out = gearspace.build_model(gearspace.example("paper_fig3")).export("python-control")
         >>> out.file_name, "sys_model = build()" in out.text
         ('paper_fig_3_conventional_drivetrain_with_differential.py', True)
         """
-        from .export import export
-
-        return export(self, format)
+        return export_model(self, format)  # registered by gearspace.export (core/exporters.py says why)
 
     def to_control(self) -> control.StateSpace:
-        """The numeric model as a python-control ``StateSpace`` (``control.ss(A, B, C, D)``), its states,
-        inputs and outputs named by their ids (``sys.state_labels`` is :attr:`coordinates`).
+        """The numeric model as a python-control ``StateSpace``, its states, inputs and outputs named by their ids.
 
-        Raises
-        ------
-        ImportError
-            When python-control (the package ``control``) is not installed.
-        ValueError
-            When a symbol has no value (there is no numeric model).
+        ``sys.state_labels`` is :attr:`coordinates`. This is :func:`gearspace.export.to_control`, which see (an
+        ImportError without python-control, :class:`~gearspace.export.MissingValues` for symbols without a value).
 
         Examples
         --------
         >>> import gearspace
-        >>> sys = gearspace.build_model("shared-schema/examples/paper_fig3.json").to_control()
+        >>> sys = gearspace.build_model(gearspace.example("paper_fig3")).to_control()
         >>> sys.state_labels, sys.input_labels[0]
         (['w1', 'w4', 'w5', 'fs'], 'T_engine')
         """
-        from .export import to_control
-
-        return to_control(self)
+        return model_to_control(self)
 
     def _to_dict(self, symbolic_form: SymbolicForm, format: MatrixFormat) -> dict[str, Any]:
         definitions = self.definition_texts(symbolic_form)
@@ -338,317 +313,6 @@ def _short(text: str, width: int) -> str:
 
 
 def _determinant_text(d: Definition, style: Style) -> Text:
-    """det M_q = content * name / den."""
-    polys = _polynomials(d.field.ctx, style)
+    """The definition's text: det M_q = content * name / den."""
+    polys = polynomial_printer(d.field.ctx, style)
     return definition_product_text(Sum((Term(d.content),)), (d.name, d.latex), polys.polynomial(d.determinant.den))
-
-
-def read_document(source: str | PathLike[str]) -> Any:
-    try:
-        text = Path(source).read_text(encoding="utf-8")
-    except (OSError, ValueError) as exc:  # ValueError: a path with a null byte
-        reason = getattr(exc, "strerror", None) or exc
-        raise TopologyError([error(Code.INVALID_DOCUMENT, f"Cannot read {source}: {reason}.")]) from None
-    try:
-        return json.loads(text)
-    except (json.JSONDecodeError, RecursionError) as exc:
-        raise TopologyError([error(Code.INVALID_JSON, f"{source} is not valid JSON: {exc}.")]) from None
-
-
-def validate(source: Source) -> list[Diagnostic]:
-    """Every diagnostic for a document (errors and warnings), without raising.
-
-    Includes what only the computation finds (redundant constraints, locked shafts, a
-    singular mass matrix). Runs one pass only: the fast exact numeric one when every symbol
-    has a value, else the symbolic one; so it cannot notice ``value_dependent_structure``,
-    which needs both.
-
-    Parameters
-    ----------
-    source : dict, str, os.PathLike or Topology
-        A topology document (a dict; numbers may be numpy scalars or fractions), the path of a
-        JSON file, or a topology from :func:`load`.
-
-    Returns
-    -------
-    list of Diagnostic
-        Empty for a valid document without warnings. A file that cannot be read or is not JSON
-        gives an ``invalid_document`` or ``invalid_json`` error.
-
-    Examples
-    --------
-    >>> import gearspace
-    >>> gearspace.validate("shared-schema/examples/paper_fig3.json")
-    []
-    >>> [d.code.value for d in gearspace.validate({"schema_version": 1, "components": "none"})]
-    ['invalid_field']
-    """
-    try:
-        topology = load(source)
-    except TopologyError as exc:
-        return list(exc.diagnostics)
-    try:
-        return list(build_model(topology, symbolic=False, numeric=True).diagnostics)
-    except TopologyError as exc:
-        return list(exc.diagnostics)
-
-
-def load(source: Source) -> Topology:
-    """A checked topology from a document (dict), a path to a JSON file, or a Topology.
-
-    Parameters
-    ----------
-    source : dict, str, os.PathLike or Topology
-        A topology document (a dict: JSON data, whose numbers may also be numpy scalars or
-        :class:`fractions.Fraction`), the path of a JSON file, or a topology (returned as it is).
-        A document of an older ``schema_version`` is migrated first (:func:`migrate`).
-
-    Returns
-    -------
-    Topology
-        Immutable; every reference in it is valid.
-
-    Raises
-    ------
-    TopologyError
-        With every diagnostic, when the document is invalid or the file cannot be read.
-
-    Examples
-    --------
-    >>> import gearspace
-    >>> topology = gearspace.load("shared-schema/examples/paper_fig3.json")
-    >>> topology.name, len(topology.components)
-    ('Paper Fig. 3: conventional drivetrain with differential', 14)
-    """
-    if isinstance(source, Topology):
-        return source
-    doc = read_document(source) if isinstance(source, (str, PathLike)) else source
-    topology, diagnostics = parse_topology(doc)
-    if topology is None:
-        raise TopologyError(diagnostics)
-    return topology
-
-
-def build_model(source: Source, *, symbolic: bool = True, numeric: bool = True) -> Model:
-    """Compute a drivetrain's state-space model ``q' = A q + B u, y = C q + D u``.
-
-    Parameters
-    ----------
-    source : dict, str, os.PathLike or Topology
-        A topology document (a dict: JSON data, whose numbers may also be numpy scalars or
-        :class:`fractions.Fraction`), the path of a JSON file, or a topology from :func:`load`.
-    symbolic : bool, default True
-        Compute the matrices in terms of the parameter symbols (``False`` is much faster for
-        large drivetrains).
-    numeric : bool, default True
-        Compute the matrices at the symbols' values (exactly, then rounded to float64). Without
-        a value for every symbol there is no numeric model, whatever this says.
-
-    Returns
-    -------
-    Model
-        The coordinates, inputs, outputs, every matrix and the warnings.
-
-    Raises
-    ------
-    TopologyError
-        With every diagnostic, when no model exists (an invalid document, a singular mass
-        matrix, ...); never anything else for any input document.
-
-    Examples
-    --------
-    >>> import gearspace
-    >>> model = gearspace.build_model("shared-schema/examples/paper_fig3.json")
-    >>> model.A.rows
-    ('w1', 'w4', 'w5', 'fs')
-    >>> doc = {
-    ...     "schema_version": 1,
-    ...     "components": [
-    ...         {"id": "a", "type": "rigid_shaft", "inertia": {"symbol": "J", "value": 2}, "damping": 0.5},
-    ...         {"id": "T", "type": "torque_input", "ports": {"shaft": "a"}},
-    ...     ],
-    ... }
-    >>> model = gearspace.build_model(doc)
-    >>> model.A.symbolic, model.B.numeric
-    (Matrix([[-1/(2*J)]]), array([[0.5]]))
-    """
-    with _cyclic_gc_paused():
-        return _build_model(source, symbolic, numeric)
-
-
-@contextmanager
-def _cyclic_gc_paused() -> Iterator[None]:
-    """The computation allocates millions of small objects and frees them all at the end; the
-    cyclic garbage collector would traverse the growing heap again and again meanwhile (half the
-    time of a 10,000-shaft chain, and what made its cost grow faster than linearly). Reference
-    counting still frees everything; the collector runs again afterwards."""
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
-
-
-def _build_model(source: Source, symbolic: bool, numeric: bool) -> Model:
-    topology = load(source)
-    values = symbol_values(topology)
-    missing = [name for name, value in values.items() if value is None]
-    diagnostics: list[Diagnostic] = value_warnings(topology, values)
-
-    run_numeric = numeric and not missing
-    run_symbolic = symbolic or not run_numeric  # structure needs one pass at least
-    sym = _Pass(topology, SymbolicArithmetic()) if run_symbolic else None
-    num = None
-    if run_numeric:
-        # Without symbols the symbolic pass already computed exact numbers.
-        num = sym if (sym is not None and not values) else _Pass(topology, NumericArithmetic(values))
-    structure = sym if sym is not None else num
-    assert structure is not None
-    diagnostics += structure_diagnostics(topology, structure.one, structure.two, structure.arithmetic)
-    if (
-        sym is not None
-        and num is not None
-        and num is not sym
-        and (num.two.coordinates != sym.two.coordinates or num.two.rank != sym.two.rank)
-    ):
-        diagnostics.append(value_dependent_structure(sym.one, sym.two, num.two))
-        num = None
-    if num is not None and num.two.singularities and structure is not num:
-        diagnostics += [singular_mass_matrix(structure.one, s) for s in num.two.singularities]
-    if missing:
-        diagnostics.append(missing_values(topology, missing))
-    if any(d.is_error for d in diagnostics):
-        raise TopologyError(diagnostics)
-
-    one, two = structure.one, structure.two
-    state_ids = tuple(s.id for s in one.states)
-    coordinate_ids = tuple(one.states[s].id for s in two.coordinates)
-    input_ids = tuple(u.id for u in one.inputs)
-    output_ids = tuple(y.id for y in one.outputs)
-    constraint_ids = tuple(c.label for c in one.constraints)
-    shapes = {
-        "M_bar": (state_ids, state_ids),
-        "A_bar": (state_ids, state_ids),
-        "B_bar": (state_ids, input_ids),
-        "C_bar": (output_ids, state_ids),
-        "J_f": (constraint_ids, state_ids),
-        "J_x": (state_ids, coordinate_ids),
-        "M_q": (coordinate_ids, coordinate_ids),
-        "A_q": (coordinate_ids, coordinate_ids),
-        "B_q": (coordinate_ids, input_ids),
-        "A": (coordinate_ids, coordinate_ids),
-        "B": (coordinate_ids, input_ids),
-        "C": (output_ids, coordinate_ids),
-        "D": (output_ids, input_ids),
-    }
-    sym_entries = sym.entries() if (sym is not None and symbolic) else None
-    num_entries = num.entries() if num is not None else None
-    definitions = _definitions(two, sym_entries, set(values)) if sym_entries is not None else ()
-    row_definitions = {k: d for d in definitions for k in d.coordinates}
-    collect = frozenset(values) - _teeth_symbols(topology)
-    matrices = {
-        name: LabeledMatrix(
-            name,
-            rows,
-            cols,
-            None if sym_entries is None else sym_entries[name],
-            None if num_entries is None else num_entries[name],
-            collect=collect,
-            row_definitions=row_definitions if name in ("A", "B") else None,
-        )
-        for name, (rows, cols) in shapes.items()
-    }
-    return Model(
-        topology,
-        tuple(one.states),
-        coordinate_ids,
-        tuple(one.inputs),
-        tuple(one.outputs),
-        constraint_ids,
-        matrices,
-        tuple(diagnostics),
-        values,
-        definitions,
-    )
-
-
-def _teeth_symbols(topology: Topology) -> set[str]:
-    return {
-        p.symbol
-        for c in topology.components
-        if isinstance(c, (SpurGear, PlanetaryGear))
-        for p in c.parameters().values()
-        if p.symbol is not None
-    }
-
-
-def _definitions(
-    two: StepTwo, entries: Mapping[str, Mapping[tuple[int, int], Any]], taken: set[str]
-) -> tuple[Definition, ...]:
-    """A name for each cluster's det M_q that the compact A and B are written over: clusters
-    whose determinant's numerator has more than one term and divides some entry's denominator."""
-    denominators: dict[int, list[Factored]] = {}  # row of A or B -> its entries' factored denominators
-    for name in ("A", "B"):
-        for (i, _), v in entries[name].items():
-            if isinstance(v, RationalFunction) and v.denominator is not None:
-                denominators.setdefault(i, []).append(v.denominator)
-    candidates: list[Definition] = []
-    for cd in two.determinants:
-        det = cd.determinant
-        content = det.numerator.content
-        polynomial = det.value.num / content
-        if len(polynomial) <= 1:
-            continue
-        candidate = Definition(
-            "",
-            "",
-            tuple(cd.coordinates),
-            polynomial,
-            Factored(1, det.numerator.factors),
-            det.value,
-            content,
-            cd.field,
-            str(polynomial),
-        )
-        if any(candidate.divides(den) is not None for i in cd.coordinates for den in denominators.get(i, ())):
-            candidates.append(candidate)
-    base = "Delta"
-    while any(f"{base}_{k}" in taken for k in range(1, len(candidates) + 1)):
-        base += "_"
-    prime = "'" * (len(base) - len("Delta"))
-    return tuple(
-        dataclasses.replace(c, name=f"{base}_{k}", latex=rf"\Delta{prime}_{{{k}}}")
-        for k, c in enumerate(candidates, start=1)
-    )
-
-
-class _Pass:
-    """Step I and Step II in one arithmetic."""
-
-    def __init__(self, topology: Topology, arithmetic: SymbolicArithmetic | NumericArithmetic) -> None:
-        self.topology = topology
-        self.arithmetic = arithmetic
-        self.one: StepOne = assemble(topology, arithmetic)
-        self.two: StepTwo = reduce(self.one, arithmetic)
-
-    def entries(self) -> dict[str, Mapping[tuple[int, int], Any]]:
-        one, two = self.one, self.two
-        mass = {(i, i): m for i, m in enumerate(one.mass) if m != 0}
-        J_f = {(r, s): v for r, c in enumerate(one.constraints) for s, v in c.coefficients.items()}
-        return {
-            "M_bar": mass,
-            "A_bar": one.A_bar,
-            "B_bar": one.B_bar,
-            "C_bar": one.C_bar,
-            "J_f": J_f,
-            "J_x": two.J_x,
-            "M_q": two.M_q,
-            "A_q": two.A_q,
-            "B_q": two.B_q,
-            "A": two.A,
-            "B": two.B,
-            "C": two.C,
-            "D": {},
-        }

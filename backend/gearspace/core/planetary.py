@@ -50,8 +50,20 @@ def member_speeds(pg: PlanetaryGear, ar: Arithmetic) -> dict[str, tuple[Element,
 
 
 def planetary_constraints(pg: PlanetaryGear, ar: Arithmetic, state_index: dict[str, int]) -> list[dict[int, Element]]:
-    """Constraint rows (state index -> coefficient) in reduced row echelon form over the shafts
-    in state order, so the first shaft of each row has coefficient 1 (as in eq. 42)."""
+    """A planetary set's constraint rows (state index -> coefficient) in reduced row echelon form.
+
+    The columns are the set's shafts in state order, so the first shaft of each row has
+    coefficient 1 (as in eq. 42).
+
+    Parameters
+    ----------
+    pg : PlanetaryGear
+        The set.
+    ar : Arithmetic
+        The arithmetic of the coefficients.
+    state_index : dict of str to int
+        The state index of each rigid shaft, by id.
+    """
     members = pg.members()
     if len(members) < 2:
         return []

@@ -28,7 +28,7 @@ from typing import Any, Literal, Union
 import flint
 import sympy
 
-from .fields import FACTOR_TERMS_LIMIT, Factored, Fraction, RationalFunction, RationalFunctionField
+from .domains import FACTOR_TERMS_LIMIT, Factored, PolyFraction, RationalFunction, RationalFunctionField
 
 SymbolicForm = Literal["compact", "expanded"]
 SYMBOLIC_FORMS: tuple[SymbolicForm, ...] = ("compact", "expanded")
@@ -38,7 +38,7 @@ Base = Union[str, "Sum"]  # a symbol's name, or a parenthesized sum
 
 @dataclass(frozen=True)
 class Term:
-    """coefficient * prod(base**exponent); the coefficient a nonzero integer."""
+    """A product term, coefficient * prod(base**exponent); the coefficient a nonzero integer."""
 
     coefficient: int
     factors: tuple[tuple[Base, int], ...] = ()
@@ -46,6 +46,8 @@ class Term:
 
 @dataclass(frozen=True)
 class Sum:
+    """A sum of terms, in printing order (no terms: zero); a base of a term when parenthesized."""
+
     terms: tuple[Term, ...]
 
 
@@ -55,6 +57,16 @@ ONE = Sum((Term(1),))
 
 @dataclass(frozen=True)
 class Style:
+    """How entries are printed: the symbolic form, and what a compact polynomial is collected by.
+
+    Attributes
+    ----------
+    form : {"compact", "expanded"}
+        The answer's ``symbolic_form``.
+    collect : frozenset of str
+        The symbol names a compact polynomial is collected by (the physical parameters).
+    """
+
     form: SymbolicForm
     collect: frozenset[str]  # the names a compact polynomial is collected by
 
@@ -82,8 +94,16 @@ COMPACT_FACTOR_TERMS = 60
 
 
 def factor(poly: Any, complete: bool = True) -> Factored:
-    """Content and factors (irreducible when ``complete``), remembered (by the polynomial's text)
-    across entries and requests."""
+    """Content and factors of a FLINT polynomial, remembered by its text across entries and requests.
+
+    Parameters
+    ----------
+    poly : flint.fmpz_mpoly
+        The polynomial.
+    complete : bool
+        Whether the factors must be irreducible; if not, a large polynomial only has its monomial
+        and the factors seen before split off (the compact form's shortcut).
+    """
     names = tuple(poly.context().names())
     key = (names, str(poly), complete)
     known = _factorizations.get(key)
@@ -149,7 +169,7 @@ def _monomial(names: tuple[str, ...], exponents: Sequence[int]) -> tuple[tuple[B
     return tuple((names[i], e) for i, e in enumerate(exponents) if e)
 
 
-class _Polynomials:
+class PolynomialPrinter:
     """Sums and products for the polynomials of one FLINT context in one style."""
 
     def __init__(self, ctx: Any, style: Style) -> None:
@@ -171,7 +191,7 @@ class _Polynomials:
         return self.irreducible(poly)
 
     def product(self, f: Factored) -> Term:
-        """content * prod(f_i**e_i): symbols first (by name), then sums (shortest first)."""
+        """The term content * prod(f_i**e_i): symbols first (by name), then sums (shortest first)."""
         symbols: list[tuple[Base, int]] = []
         sums: list[tuple[int, str, tuple[Base, int]]] = []
         for poly, exponent in f.factors:
@@ -209,8 +229,9 @@ class _Polynomials:
 
 
 @lru_cache(maxsize=256)
-def _polynomials(ctx: Any, style: Style) -> _Polynomials:
-    return _Polynomials(ctx, style)
+def polynomial_printer(ctx: Any, style: Style) -> PolynomialPrinter:
+    """The printer of one FLINT context's polynomials in one style, made once (cached)."""
+    return PolynomialPrinter(ctx, style)
 
 
 # -- rendering ---------------------------------------------------------------------------------
@@ -218,6 +239,7 @@ def _polynomials(ctx: Any, style: Style) -> _Polynomials:
 
 @lru_cache(maxsize=10_000)
 def symbol_latex(name: str) -> str:
+    """A symbol's LaTeX as sympy writes it (``z_S`` is ``z_{S}``), cached."""
     return str(sympy.latex(sympy.Symbol(name)))
 
 
@@ -264,8 +286,10 @@ def _sum_latex(s: Sum) -> str:
 
 
 def _is_atom(s: Sum) -> bool:
-    """A positive integer, a power of a symbol or of a parenthesized sum: needs no parentheses
-    as a denominator (``a/x**2`` is ``a/(x**2)``)."""
+    """Whether the sum needs no parentheses as a denominator (``a/x**2`` is ``a/(x**2)``).
+
+    That is a positive integer, a power of a symbol or of a parenthesized sum.
+    """
     if len(s.terms) != 1:
         return False
     term = s.terms[0]
@@ -275,8 +299,10 @@ def _is_atom(s: Sum) -> bool:
 
 
 def _bare_latex(s: Sum) -> str:
-    """A sum's LaTeX where it stands alone (a fraction's numerator or denominator): a single
-    parenthesized sum loses its parentheses."""
+    """A sum's LaTeX where it stands alone (a fraction's numerator or denominator).
+
+    A single parenthesized sum loses its parentheses.
+    """
     if len(s.terms) == 1:
         term = s.terms[0]
         if term.coefficient == 1 and len(term.factors) == 1:
@@ -287,7 +313,15 @@ def _bare_latex(s: Sum) -> str:
 
 
 def fraction_text(num: Sum, den: Sum, definition: tuple[str, str] | None = None) -> Text:
-    """num / (den * definition): sympy text and LaTeX. ``definition`` is (name, LaTeX)."""
+    """The fraction num / (den * definition) as sympy text and LaTeX.
+
+    Parameters
+    ----------
+    num, den : Sum
+        The numerator and the denominator.
+    definition : (str, str) or None
+        The name and the LaTeX of a definition the denominator is written with.
+    """
     if not num.terms:
         return Text("0", "0")
     den_is_one = den == ONE
@@ -318,7 +352,17 @@ def fraction_text(num: Sum, den: Sum, definition: tuple[str, str] | None = None)
 
 
 def definition_product_text(coefficient: Sum, name: tuple[str, str], den: Sum) -> Text:
-    """coefficient * name / den (a determinant written with its definition's name)."""
+    """The text of coefficient * name / den: a determinant written with its definition's name.
+
+    Parameters
+    ----------
+    coefficient : Sum
+        A one-term sum: the determinant's integer content.
+    name : (str, str)
+        The definition's name and its LaTeX.
+    den : Sum
+        The determinant's denominator.
+    """
     num = Sum((Term(coefficient.terms[0].coefficient, (*coefficient.terms[0].factors, (name[0], 1))),))
     text = fraction_text(num, den)
     return Text(text.sympy, text.latex.replace(_term_latex(Term(1, ((name[0], 1),))), name[1]))
@@ -329,27 +373,30 @@ def definition_product_text(coefficient: Sum, name: tuple[str, str], den: Sum) -
 
 @dataclass(frozen=True)
 class Definition:
-    """A name for the shared denominator of a cluster's rows of A and B: ``name`` = ``polynomial``
-    (the numerator of det M_q of the cluster, without its integer content)."""
+    """A name for the shared denominator of a cluster's rows of A and B: ``name`` = ``polynomial``.
+
+    The polynomial is the numerator of det M_q of the cluster, without its integer content.
+    """
 
     name: str
     latex: str
     coordinates: tuple[int, ...]  # global coordinate indices of the cluster
     polynomial: Any  # fmpz_mpoly, primitive
     factors: Factored  # polynomial = prod f**e (content 1)
-    determinant: Fraction  # det M_q = content * polynomial / determinant.den
+    determinant: PolyFraction  # det M_q = content * polynomial / determinant.den
     content: int
     field: RationalFunctionField
     key: str  # the polynomial's text: tells definitions of the same name apart in caches
 
     def text(self, style: Style) -> Text:
-        polys = _polynomials(self.field.ctx, style)
+        """The polynomial as text and LaTeX (the right side of the definition) in the given style."""
+        polys = polynomial_printer(self.field.ctx, style)
         (first, exponent), *others = self.factors.factors
         body = polys.irreducible(first) if not others and exponent == 1 else Sum((polys.product(self.factors),))
         return Text(_sum_str(body), _sum_latex(body))
 
     def divides(self, den: Factored) -> Factored | None:
-        """den / polynomial as factors, if the polynomial divides den; else None."""
+        """The factors of den / polynomial if the polynomial divides den; else None."""
         left = [[f, e] for f, e in den.factors]
         for f, e in self.factors.factors:
             entry = next((item for item in left if len(item[0]) == len(f) and item[0] == f), None)
@@ -359,7 +406,8 @@ class Definition:
         return Factored(den.content, tuple((f, e) for f, e in left if e))
 
     def to_sympy(self) -> sympy.Expr:
-        return self.field._expanded(self.polynomial)
+        """The polynomial as an expanded sympy expression."""
+        return self.field.expanded(self.polynomial)
 
 
 _sympy_fields: dict[frozenset[str], RationalFunctionField] = {}
@@ -395,13 +443,13 @@ def entry_text(entry: Any, style: Style, definition: Definition | None = None) -
 
 
 def _rational_text(
-    field: RationalFunctionField, value: Fraction, den: Factored | None, style: Style, definition: Definition | None
+    field: RationalFunctionField, value: PolyFraction, den: Factored | None, style: Style, definition: Definition | None
 ) -> Text:
     key = (str(value.num), str(value.den), style, None if definition is None else (definition.name, definition.key))
     cached = _texts.get(key)
     if cached is not None:
         return cached
-    polys = _polynomials(field.ctx, style)
+    polys = polynomial_printer(field.ctx, style)
     num = polys.polynomial(value.num)
     named = None
     if value.den.is_constant():

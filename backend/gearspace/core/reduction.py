@@ -16,23 +16,40 @@ RREF of J_x^T without computing a null space first: reduce J_f with its columns 
 state order. Its pivots are then the latest states that the constraints determine; the other
 (free) states are the earliest independent ones, i.e. the pivots of RREF(J_x^T) (Appendix B),
 and each determined state is a combination of free states that come before it.
+
+That reduction is written once (``_null_space``) and runs in one of two eliminations: the model's
+(:func:`kinematics`: rows of an :class:`Arithmetic`, reduced with ``DomainMatrix`` in a local field per
+cluster) and the transmission analysis's (:func:`field_kinematics`: rows already in a given exact field,
+``QQ`` or ``QQ(teeth)`` on FLINT polynomials, reduced by Gauss-Jordan elimination); both in core/elimination.py.
 """
 
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from sympy.polys.matrices import DomainMatrix
-
 from .arithmetic import Arithmetic, Element
 from .assembly import Constraint, Sparse, StepOne
-from .fields import Determinant, Field, RationalField, RationalFunctionField
+from .domains import Determinant, Field, RationalField, RationalFunctionField
+from .elimination import ArithmeticElimination, Elimination, FieldElimination
 
 
 @dataclass
 class Cluster:
+    """States joined by constraint rows, with the rows that join them: reduced on their own.
+
+    Attributes
+    ----------
+    states : list of int
+        The state indices, ascending.
+    rows : list of int
+        The constraint row indices, in J_f order.
+    coordinates : list of int
+        The state indices chosen as generalized coordinates (filled by the reduction).
+    """
+
     states: list[int]  # state indices, ascending
     rows: list[int]  # constraint row indices, in J_f order
     coordinates: list[int] = field(default_factory=list)  # state indices chosen as q
@@ -40,12 +57,32 @@ class Cluster:
 
 @dataclass
 class Redundancy:
+    """A constraint row implied by earlier rows (a closed loop whose ratios agree).
+
+    Attributes
+    ----------
+    row : int
+        The redundant row's index in J_f.
+    implied_by : list of int
+        The indices of the earlier rows it follows from.
+    """
+
     row: int  # a constraint row implied by earlier rows
     implied_by: list[int]
 
 
 @dataclass
 class Singularity:
+    """A cluster whose mass matrix M_q is singular: some motion moves no inertia.
+
+    Attributes
+    ----------
+    cluster : Cluster
+        The cluster.
+    moving : list of int
+        The states that move along a motion of zero kinetic energy.
+    """
+
     cluster: Cluster
     moving: list[int]  # states that move along a motion of zero kinetic energy
 
@@ -61,6 +98,22 @@ class ClusterDeterminant:
 
 @dataclass
 class StepTwo:
+    """What Step II gives: the generalized coordinates, J_x and the state-space matrices (sparse).
+
+    Attributes
+    ----------
+    coordinates : list of int
+        The state index of each generalized coordinate, in order.
+    J_x, M_q, A_q, B_q, A, B, C : Sparse
+        The matrices of eqs. 9 and 10, ``{(row, col): entry}``.
+    kinematics : Kinematics
+        The null space of J_f the matrices were made with.
+    singularities : list of Singularity
+        The clusters whose mass matrix is singular (their rows of A and B are missing).
+    determinants : list of ClusterDeterminant
+        det M_q of each cluster with symbolic entries.
+    """
+
     coordinates: list[int]  # state index of each generalized coordinate, in order
     J_x: Sparse
     M_q: Sparse
@@ -75,18 +128,35 @@ class StepTwo:
 
     @property
     def clusters(self) -> list[Cluster]:
+        """The clusters of the states."""
         return self.kinematics.clusters
 
     @property
     def rank(self) -> int:
+        """The rank of J_f."""
         return self.kinematics.rank
 
     @property
     def redundancies(self) -> list[Redundancy]:
+        """The constraint rows implied by earlier ones."""
         return self.kinematics.redundancies
 
 
 def find_clusters(n_states: int, constraints: list[Constraint]) -> list[Cluster]:
+    """The clusters of the states: the connected components of the graph the constraint rows make.
+
+    Parameters
+    ----------
+    n_states : int
+        The number of states (a state in no row is a cluster of its own).
+    constraints : list of Constraint
+        The rows of J_f.
+
+    Returns
+    -------
+    list of Cluster
+        Ordered by their first state, their coordinates not chosen yet.
+    """
     parent = list(range(n_states))
 
     def root(i: int) -> int:
@@ -112,7 +182,19 @@ def find_clusters(n_states: int, constraints: list[Constraint]) -> list[Cluster]
 
 @dataclass
 class Kinematics:
-    """The null space of J_f: which states are generalized coordinates, and J_x."""
+    """The null space of J_f: which states are generalized coordinates, and J_x.
+
+    Attributes
+    ----------
+    clusters : list of Cluster
+        The clusters, their coordinates chosen.
+    J_x : Sparse
+        The null space basis, keyed (state, coordinate state).
+    rank : int
+        The rank of J_f.
+    redundancies : list of Redundancy
+        The rows implied by earlier ones.
+    """
 
     clusters: list[Cluster]
     J_x: Sparse  # keys (state, coordinate state)
@@ -120,21 +202,91 @@ class Kinematics:
     redundancies: list[Redundancy]
 
     def locked_states(self) -> set[int]:
+        """The states that cannot move: in no column of J_x."""
         moving = {s for s, _ in self.J_x}
         return {s for c in self.clusters for s in c.states if s not in moving}
 
 
 def kinematics(n_states: int, constraints: list[Constraint], ar: Arithmetic) -> Kinematics:
-    clusters = find_clusters(n_states, constraints)
+    """The null space of J_f (the rows ``constraints`` over ``n_states`` states) in the arithmetic ``ar``.
+
+    The model's reduction: each cluster in a small local field of its own (``DomainMatrix``).
+
+    Parameters
+    ----------
+    n_states : int
+        The number of states (columns of J_f).
+    constraints : list of Constraint
+        The rows of J_f, their coefficients elements of ``ar``.
+    ar : Arithmetic
+        The arithmetic of the model (symbolic or numeric).
+    """
+    return _kinematics(n_states, constraints, ArithmeticElimination(ar))
+
+
+def field_kinematics(n_states: int, constraints: Sequence[Constraint], field: Field) -> Kinematics:
+    """The null space of constraint rows whose coefficients are elements of ``field`` already.
+
+    The same reduction as :func:`kinematics` (the same clusters, coordinates, J_x in reduced row echelon form
+    and redundancies), for callers that reduce many sets of rows in one field: the transmission analysis
+    (:mod:`gearspace.transmission`) reduces the rows of each gear of a shift table in ``QQ`` (a
+    :class:`~gearspace.core.domains.RationalField` of QQ elements) and in ``QQ(teeth)`` (a
+    :class:`~gearspace.core.domains.RationalFunctionField`, FLINT polynomials: sympy's own ``QQ(symbols)`` is
+    10x slower on these small blocks).
+
+    Parameters
+    ----------
+    n_states : int
+        The number of states (columns of J_f).
+    constraints : sequence of Constraint
+        The rows of J_f; each coefficient an element of ``field`` (no zero coefficients).
+    field : Field
+        The exact field to reduce in: its ``one`` and its elements' ``+ - * /``.
+
+    Returns
+    -------
+    Kinematics
+        Its ``J_x`` entries are elements of ``field``, keyed (state, coordinate state).
+
+    Examples
+    --------
+    >>> from sympy.polys.domains import QQ
+    >>> from gearspace.core.assembly import Constraint
+    >>> from gearspace.core.domains import RationalField
+    >>> rows = [Constraint("g", "g", {0: QQ(1), 1: QQ(3, 2)}), Constraint("c", "c", {1: QQ(1), 2: QQ(-1)})]
+    >>> kin = field_kinematics(3, rows, RationalField(sympy_elements=False))
+    >>> [c.coordinates for c in kin.clusters], sorted(kin.J_x.items())
+    ([[0]], [((0, 0), 1), ((1, 0), -2/3), ((2, 0), -2/3)])
+    """
+    return _kinematics(n_states, constraints, FieldElimination(field))
+
+
+def _kinematics(n_states: int, constraints: Sequence[Constraint], elimination: Elimination) -> Kinematics:
+    rows = list(constraints)
+    clusters = find_clusters(n_states, rows)
     J_x: Sparse = {}
     rank = 0
     redundancies: list[Redundancy] = []
     for cluster in clusters:
-        rank += _null_space(constraints, ar, cluster, J_x, redundancies)
+        rank += _null_space(rows, elimination, cluster, J_x, redundancies)
     return Kinematics(clusters, J_x, rank, redundancies)
 
 
 def reduce(one: StepOne, ar: Arithmetic) -> StepTwo:
+    """Step II: generalized coordinates, J_x and the state-space matrices (eqs. 9 and 10), cluster by cluster.
+
+    Parameters
+    ----------
+    one : StepOne
+        Step I's equations of free motion and constraint rows.
+    ar : Arithmetic
+        The arithmetic they are in.
+
+    Returns
+    -------
+    StepTwo
+        The matrices; a cluster with a singular mass matrix is listed in ``singularities`` instead.
+    """
     kin = kinematics(len(one.states), one.constraints, ar)
     clusters, J_x = kin.clusters, kin.J_x
     coordinates = sorted(s for c in clusters for s in c.coordinates)
@@ -169,13 +321,18 @@ def reduce(one: StepOne, ar: Arithmetic) -> StepTwo:
 
 
 def _null_space(
-    constraints: list[Constraint], ar: Arithmetic, cluster: Cluster, J_x: Sparse, redundancies: list[Redundancy]
+    constraints: list[Constraint],
+    elimination: Elimination,
+    cluster: Cluster,
+    J_x: Sparse,
+    redundancies: list[Redundancy],
 ) -> int:
     """Fill J_x for one cluster (keys (state, coordinate state)); return the rank of its rows."""
+    one = elimination.one
     if not cluster.rows:
         for s in cluster.states:
             cluster.coordinates.append(s)
-            J_x[(s, s)] = ar.one
+            J_x[(s, s)] = one
         return 0
     coefficient_rows = [constraints[r].coefficients for r in cluster.rows]
     if len(coefficient_rows) == 1:
@@ -183,41 +340,33 @@ def _null_space(
         # by the earlier ones, which is the reduced row echelon form without a matrix.
         row = coefficient_rows[0]
         last = max(row)
-        field = ar.projection_field(row.values())  # canonical quotients, whatever the arithmetic
-        pivot = field.to(row[last])
+        solved = elimination.solve_row(row, last)
         free = [s for s in cluster.states if s != last]
         cluster.coordinates.extend(free)
         for f in free:
-            J_x[(f, f)] = ar.one
+            J_x[(f, f)] = one
             if f in row:
-                J_x[(last, f)] = field.back(-field.to(row[f]) / pivot)
+                J_x[(last, f)] = solved(row[f])
         return 1
     reversed_states = cluster.states[::-1]
-    local = ar.local(v for row in coefficient_rows for v in row.values())
-    K = local.domain
-    block = DomainMatrix(
-        [[local.to_domain(row[s]) if s in row else K.zero for s in reversed_states] for row in coefficient_rows],
-        (len(cluster.rows), len(reversed_states)),
-        K,
-    )
-    reduced, pivots = block.rref()
+    block = elimination.block(coefficient_rows, reversed_states)
+    entries, pivots = block.rref()
     determined = {reversed_states[p] for p in pivots}
     free = [s for s in cluster.states if s not in determined]
     cluster.coordinates.extend(free)
     column = {s: j for j, s in enumerate(reversed_states)}
-    entries = reduced.to_list()
     for f in free:
-        J_x[(f, f)] = ar.one
+        J_x[(f, f)] = one
+    back = block.back
     for i, p in enumerate(pivots):
         d = reversed_states[p]
         for f in free:
             v = entries[i][column[f]]
             if v:
-                J_x[(d, f)] = local.from_domain(-v)
+                J_x[(d, f)] = back(-v)
     if len(pivots) < len(cluster.rows):
         # Which rows are implied by earlier ones: reduce the rows as columns, in J_f order.
-        by_rows, row_pivots = block.transpose().rref()
-        listed = by_rows.to_list()
+        listed, row_pivots = block.transpose().rref()
         for j in range(len(cluster.rows)):
             if j in row_pivots:
                 continue
@@ -246,8 +395,10 @@ def _project(
     b_rows: dict[int, list[tuple[int, Element]]],
     out: _Products,
 ) -> Singularity | None:
-    """M_q, A_q, B_q and A, B rows of one cluster's coordinates (sparse sums over the
-    cluster's states). Returns the singularity if the cluster's mass matrix is singular."""
+    """M_q, A_q, B_q and the A, B rows of one cluster's coordinates (sparse sums over the cluster's states).
+
+    Returns the singularity if the cluster's mass matrix is singular.
+    """
     coords = [qcol[s] for s in cluster.coordinates]  # global columns of this cluster's coordinates
     local = {k: a for a, k in enumerate(coords)}
     states = cluster.states
@@ -328,8 +479,10 @@ def _project(
 
 
 def _massless_motion(states: list[int], G: dict[int, dict[int, Any]], M: list[list[Any]], field: Field) -> list[int]:
-    """The states that move along a motion of zero kinetic energy (a null vector of M, through
-    the cluster's J_x block G)."""
+    """The states that move along a motion of zero kinetic energy.
+
+    The motion is a null vector of M, through the cluster's J_x block G.
+    """
     motion = field.null_vector(M)
     moving = []
     for s in states:

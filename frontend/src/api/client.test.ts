@@ -1,5 +1,5 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { api, ApiError, modelQuery, modesQuery } from './client';
+import { api, ApiError, modelQuery, shiftTableQuery } from './client';
 
 const doc = { schema_version: 1 as const, components: [] };
 
@@ -75,22 +75,22 @@ describe('POST /model', () => {
   });
 });
 
-describe('POST /modes', () => {
+describe('POST /shift-table', () => {
   it('query parameters', () => {
-    expect(modesQuery({})).toBe('');
-    expect(modesQuery({ input: 'input', output: 'output' })).toBe('?input=input&output=output');
-    expect(modesQuery({ input: 'in', enumerate: true, models: true })).toBe('?input=in&enumerate=true&models=true');
-    expect(modesQuery({ input: undefined, enumerate: false })).toBe('');
+    expect(shiftTableQuery({})).toBe('');
+    expect(shiftTableQuery({ input: 'input', output: 'output' })).toBe('?input=input&output=output');
+    expect(shiftTableQuery({ input: 'in', enumerate: true, models: true })).toBe('?input=in&enumerate=true&models=true');
+    expect(shiftTableQuery({ input: undefined, enumerate: false })).toBe('');
   });
 
   it('posts the document and reads the answer', async () => {
-    const answer = { input: 'a', output: 'b', shift_elements: [], shafts: ['a', 'b'], modes: [], steps: [], spread: null, warnings: [] };
+    const answer = { input: 'a', output: 'b', shift_elements: [], shafts: ['a', 'b'], gears: [], steps: [], spread: null, warnings: [] };
     const fetch = vi.fn<(url: string, init: RequestInit) => Promise<Response>>(() =>
       Promise.resolve(new Response(JSON.stringify(answer), { status: 200 })),
     );
     vi.stubGlobal('fetch', fetch);
-    expect(await api.modes(doc, { input: 'a', output: 'b', enumerate: true })).toEqual(answer);
-    expect(fetch.mock.calls[0]?.[0]).toBe('/api/v1/modes?input=a&output=b&enumerate=true');
+    expect(await api.shiftTable(doc, { input: 'a', output: 'b', enumerate: true })).toEqual(answer);
+    expect(fetch.mock.calls[0]?.[0]).toBe('/api/v1/shift-table?input=a&output=b&enumerate=true');
     expect(fetch.mock.calls[0]?.[1]).toMatchObject({ method: 'POST', body: JSON.stringify(doc) });
   });
 });

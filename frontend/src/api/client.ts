@@ -5,8 +5,8 @@ import type {
   DraftDocument,
   ErrorBody,
   ModelResponse,
-  ModesAnswer,
   PresetSummary,
+  ShiftTableAnswer,
   SymbolicForm,
   ValidateResponse,
 } from '../model/types';
@@ -154,18 +154,18 @@ export function modelQuery(options: ModelOptions): string {
   return params.length ? `?${params.join('&')}` : '';
 }
 
-export interface ModesOptions {
+export interface ShiftTableOptions {
   /** the rigid shafts the drive enters and leaves (else the document's shift_table says them) */
   input?: string | undefined;
   output?: string | undefined;
-  /** every combination of engaged shift elements, not only the table's modes */
+  /** every combination of engaged shift elements, not only the table's gears */
   enumerate?: boolean;
-  /** the model of every mode as well */
+  /** the model of every gear as well */
   models?: boolean;
 }
 
-/** The query of POST /modes: ?input=…&output=…&enumerate=true&models=true. */
-export function modesQuery(options: ModesOptions): string {
+/** The query of POST /shift-table: ?input=…&output=…&enumerate=true&models=true. */
+export function shiftTableQuery(options: ShiftTableOptions): string {
   const params = new URLSearchParams();
   if (options.input) params.set('input', options.input);
   if (options.output) params.set('output', options.output);
@@ -187,9 +187,12 @@ export const api = {
       body: JSON.stringify(doc),
       signal: signal ?? null,
     }),
-  /** The transmission analysis (docs/transmission.md): the modes of the document's shift table, or all. */
-  modes: (doc: DraftDocument, options: ModesOptions, signal?: AbortSignal) =>
-    request<ModesAnswer>(`/modes${modesQuery(options)}`, {
+  /**
+   * The transmission analysis (docs/transmission.md): the gears of the document's shift table, or every
+   * combination. POST /shift-table (the deprecated /modes answers the same under `modes`).
+   */
+  shiftTable: (doc: DraftDocument, options: ShiftTableOptions, signal?: AbortSignal) =>
+    request<ShiftTableAnswer>(`/shift-table${shiftTableQuery(options)}`, {
       method: 'POST',
       body: JSON.stringify(doc),
       signal: signal ?? null,

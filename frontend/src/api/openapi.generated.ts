@@ -44,6 +44,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/shift-table": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Analyze the transmission's shift table
+         * @description The transmission analysis (docs/transmission.md): for each gear of the document's shift_table (or, with ?enumerate=true, every combination of engaged clutches, at most 2^12) its degrees of freedom, status (gear, locked, neutral, multi_dof), exact ratio input/output speed, the speeds of the table's shafts over the free coordinates, the slip speed of each open clutch per unit input speed and the torque each engaged one carries per unit input torque (lossless steady state); over the table the steps between consecutive forward gears and the spread. Exact quantities are rationals as text (`exact`), floats (`value`) and, when teeth are symbols, rational functions of them (`symbolic`). Try the example eight_speed_automatic. The gears are listed under `gears` (the deprecated POST /api/v1/modes answers the same under `modes`).
+         */
+        post: operations["shift_table_endpoint_api_v1_shift_table_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/modes": {
         parameters: {
             query?: never;
@@ -55,7 +75,8 @@ export interface paths {
         put?: never;
         /**
          * Analyze the transmission's modes
-         * @description The transmission analysis (docs/transmission.md): for each mode of the document's shift_table (or, with ?enumerate=true, every combination of engaged clutches, at most 2^12) its degrees of freedom, status (gear, locked, neutral, multi_dof), exact ratio input/output speed, the speeds of the table's shafts over the free coordinates, the slip speed of each open clutch per unit input speed and the torque each engaged one carries per unit input torque (lossless steady state); over the table the steps between consecutive forward gears and the spread. Exact quantities are rationals as text (`exact`), floats (`value`) and, when teeth are symbols, rational functions of them (`symbolic`). Try the example eight_speed_automatic.
+         * @deprecated
+         * @description Deprecated: POST /api/v1/shift-table answers the same analysis, its rows under `gears`; this route stays for the clients that read `modes`. The transmission analysis (docs/transmission.md): for each mode of the document's shift_table (or, with ?enumerate=true, every combination of engaged clutches, at most 2^12) its degrees of freedom, status (gear, locked, neutral, multi_dof), exact ratio input/output speed, the speeds of the table's shafts over the free coordinates, the slip speed of each open clutch per unit input speed and the torque each engaged one carries per unit input torque (lossless steady state); over the table the steps between consecutive forward gears and the spread. Exact quantities are rationals as text (`exact`), floats (`value`) and, when teeth are symbols, rational functions of them (`symbolic`). Try the example eight_speed_automatic.
          */
         post: operations["modes_endpoint_api_v1_modes_post"];
         delete?: never;
@@ -360,6 +381,75 @@ export interface components {
             resonances_hz: number[];
             /** Pairs */
             pairs: components["schemas"]["PairOut"][];
+        };
+        /**
+         * GearOut
+         * @description A gear of the shift table (a row: the clutches engaged), analyzed.
+         */
+        GearOut: {
+            /**
+             * Name
+             * @description the shift table's name; for an enumerated combination the engaged ids joined by +
+             */
+            name: string;
+            /**
+             * Engaged
+             * @description the clutches engaged in the gear; every other one is open
+             */
+            engaged: string[];
+            /**
+             * Source
+             * @description the shift table, the enumeration, or (no gears listed) the drawing's own engagement, 'as drawn'
+             * @enum {string}
+             */
+            source: "table" | "given" | "enumerated" | "drawing";
+            /**
+             * Dof
+             * @description free speeds of the rigid clusters of input and output (0: nothing turns)
+             */
+            dof: number;
+            /**
+             * Status
+             * @description gear: the output turns at a fixed ratio of the input; locked: the input or the output cannot turn; neutral: the output is free of the input; multi_dof: the output speed depends on the input and further shafts whose torque inputs balance the torques (a power-split mode)
+             * @enum {string}
+             */
+            status: "gear" | "locked" | "neutral" | "multi_dof";
+            /** @description input speed / output speed of a gear (negative: reverse) */
+            ratio: components["schemas"]["QuantityOut"] | null;
+            /** @description null when nothing turns */
+            speeds: components["schemas"]["SpeedsOut"] | null;
+            /**
+             * Slip Speeds
+             * @description per open clutch: speed of its shaft a minus that of b, per unit input speed (null when the input speed does not fix it)
+             */
+            slip_speeds: {
+                [key: string]: components["schemas"]["QuantityOut"] | null;
+            };
+            /**
+             * Element Torques
+             * @description per engaged clutch: the torque it exerts on its shaft a (the opposite on b) per unit input torque, lossless steady state (null when not unique)
+             */
+            element_torques: {
+                [key: string]: components["schemas"]["QuantityOut"] | null;
+            };
+            /** @description the output torque balancing a unit input torque (-ratio) */
+            output_torque: components["schemas"]["QuantityOut"] | null;
+            /**
+             * Reaction Torques
+             * @description multi_dof: the torque each further torque input supplies per unit input torque (null: not unique)
+             */
+            reaction_torques: {
+                [key: string]: components["schemas"]["QuantityOut"] | null;
+            };
+            /** Warnings */
+            warnings: components["schemas"]["DiagnosticOut"][];
+            /** @description with ?models=true: the gear's state-space model */
+            model?: components["schemas"]["ModelResponse"] | null;
+            /**
+             * Model Errors
+             * @description with ?models=true: why the gear has no model
+             */
+            model_errors?: components["schemas"]["DiagnosticOut"][] | null;
         };
         /** Health */
         Health: {
@@ -682,6 +772,38 @@ export interface components {
             segments: components["schemas"]["SegmentOut"][];
             /** Events */
             events: components["schemas"]["EventOut"][];
+        };
+        /**
+         * ShiftTableResponse
+         * @description The transmission's shift-table analysis (POST /api/v1/shift-table): ModesResponse with ``gears`` for
+         *     ``modes``.
+         */
+        ShiftTableResponse: {
+            /** Input */
+            input: string;
+            /** Output */
+            output: string;
+            /**
+             * Shift Elements
+             * @description every clutch (brakes are clutches to a grounded shaft)
+             */
+            shift_elements: string[];
+            /**
+             * Shafts
+             * @description the rows of every gear's speeds
+             */
+            shafts: string[];
+            /** Gears */
+            gears: components["schemas"]["GearOut"][];
+            /**
+             * Steps
+             * @description between consecutive forward gears of the table, ordered by ratio
+             */
+            steps: components["schemas"]["StepOut"][];
+            /** @description largest forward ratio / smallest */
+            spread: components["schemas"]["QuantityOut"] | null;
+            /** Warnings */
+            warnings: components["schemas"]["DiagnosticOut"][];
         };
         /**
          * SparseNumericOut
@@ -1404,6 +1526,7 @@ export type ErrorCode = components['schemas']['ErrorCode'];
 export type ErrorResponse = components['schemas']['ErrorResponse'];
 export type EventOut = components['schemas']['EventOut'];
 export type FrequencyResponseOut = components['schemas']['FrequencyResponseOut'];
+export type GearOut = components['schemas']['GearOut'];
 export type Health = components['schemas']['Health'];
 export type InputOut = components['schemas']['InputOut'];
 export type MatrixOut = components['schemas']['MatrixOut'];
@@ -1416,6 +1539,7 @@ export type PresetSummary = components['schemas']['PresetSummary'];
 export type QuantityOut = components['schemas']['QuantityOut'];
 export type SegmentOut = components['schemas']['SegmentOut'];
 export type ShiftOut = components['schemas']['ShiftOut'];
+export type ShiftTableResponse = components['schemas']['ShiftTableResponse'];
 export type SparseNumericOut = components['schemas']['SparseNumericOut'];
 export type SparseSymbolicOut = components['schemas']['SparseSymbolicOut'];
 export type SpeedsOut = components['schemas']['SpeedsOut'];
@@ -1636,7 +1760,115 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler) */
+            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler, or it ran past its time) */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    shift_table_endpoint_api_v1_shift_table_post: {
+        parameters: {
+            query?: {
+                /** @description the input shaft (default: the shift table's) */
+                input?: string | null;
+                /** @description the output shaft (default: the shift table's) */
+                output?: string | null;
+                /** @description analyze every combination of engaged clutches instead of the table's gears */
+                enumerate?: boolean;
+                /** @description attach each gear's numeric state-space model (as POST /api/v1/model answers it) */
+                models?: boolean;
+                /** @description with models: how the models' matrices are written (as for /model) */
+                format?: "dense" | "sparse" | "auto";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** @description A topology document (see GET /api/v1/schema). */
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["Topology"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ShiftTableResponse"];
+                };
+            };
+            /** @description `invalid_json`: the body is not JSON (UTF-8, no NaN, not nested too deeply); `cors_rejected`: a refused CORS preflight (OPTIONS with Origin) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `not_found`: no such path */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `method_not_allowed`: a wrong method (`Allow` names the right ones) */
+            405: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `payload_too_large`: the body is larger than GEARSPACE_MAX_BODY_BYTES */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `invalid_topology`: the document has errors (`errors` and `warnings`, as /api/v1/validate lists them); `too_many_components`: more components than GEARSPACE_MAX_COMPONENTS (`errors`: one diagnostic too_many_components); `computation_timeout`: the computation ran past GEARSPACE_TIMEOUT_SECONDS and was stopped; `computation_too_large`: the computation needed more memory than GEARSPACE_WORKER_MEMORY_MB and was stopped; `response_too_large`: the answer would be larger than GEARSPACE_MAX_RESPONSE_BYTES (the message says what to ask for instead); `invalid_request`: a bad query parameter */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `client_disconnected`: the client left before its answer and its computation was stopped (never received; the access log shows it) */
+            499: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `internal_error`: a bug: the engine or the server failed unexpectedly */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler, or it ran past its time) */
             503: {
                 headers: {
                     [name: string]: unknown;
@@ -1744,7 +1976,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler) */
+            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler, or it ran past its time) */
             503: {
                 headers: {
                     [name: string]: unknown;
@@ -1849,7 +2081,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler) */
+            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler, or it ran past its time) */
             503: {
                 headers: {
                     [name: string]: unknown;
@@ -1946,7 +2178,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler) */
+            /** @description `service_busy`: every worker stayed busy past twice the time limit (`Retry-After`); `worker_failed`: the worker computing the job died, and so did the one that took it again (or, for an FMU, the server has no C compiler, or it ran past its time) */
             503: {
                 headers: {
                     [name: string]: unknown;

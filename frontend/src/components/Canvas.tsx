@@ -47,7 +47,7 @@ const onDelete: OnDelete<GearNode, WireEdgeType> = ({ nodes, edges }) => {
   );
 };
 
-// the captions hang about 35 px under the lowest nodes (at least 9.5 px text, see styles.css)
+// the captions hang about 35 px under the lowest nodes (at least 9.5 px text, see styles/canvas.css)
 const FIT_PADDING = { x: 0.15, top: 0.1, bottom: '44px' } as const;
 
 export function Canvas() {

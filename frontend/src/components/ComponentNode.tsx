@@ -1,7 +1,7 @@
 import { Handle, Position, useConnection, useUpdateNodeInternals, type NodeProps } from '@xyflow/react';
-import { memo, useEffect, type CSSProperties, type KeyboardEvent } from 'react';
+import { memo, useEffect, useRef, type CSSProperties, type KeyboardEvent } from 'react';
 import { COMPONENT_DEFS, portSlots, type PortSlot, type Side } from '../model/components';
-import { animationDelay, formatNumber, type ModeMark } from '../model/analysis';
+import { animationDelay, formatNumber, modeMarkVariables, type ModeMark } from '../model/analysis';
 import { TARGET_HANDLE, type GearNode } from '../model/document';
 import { sideToward } from '../model/geometry';
 import { connectKeyAction } from '../model/keyboard';
@@ -45,6 +45,43 @@ function layoutSlots(slots: PortSlot[]): { slot: PortSlot; fraction: number }[] 
 }
 
 /**
+ * The nodes by id, built once per nodes array: every node's selectors run on every store change,
+ * and a search of the array in each made opening a drawing of 2,000 nodes quadratic (minutes).
+ * The first node of an id wins, as with Array.find.
+ */
+const nodeIndexes = new WeakMap<readonly GearNode[], Map<string, GearNode>>();
+function nodeIndex(nodes: readonly GearNode[]): Map<string, GearNode> {
+  let index = nodeIndexes.get(nodes);
+  if (!index) {
+    index = new Map();
+    for (const n of nodes) if (!index.has(n.id)) index.set(n.id, n);
+    nodeIndexes.set(nodes, index);
+  }
+  return index;
+}
+
+type UpdateNodeInternals = ReturnType<typeof useUpdateNodeInternals>;
+/**
+ * Nodes whose handles moved, sent to xyflow in one call after the effects of a render (a call
+ * per node is a store update and a scan of the DOM per node: a tidy layout of a large drawing
+ * turns many ports at once).
+ */
+const pendingInternals = new Map<UpdateNodeInternals, Set<string>>();
+function updateInternalsSoon(update: UpdateNodeInternals, id: string) {
+  const ids = pendingInternals.get(update);
+  if (ids) {
+    ids.add(id);
+    return;
+  }
+  pendingInternals.set(update, new Set([id]));
+  queueMicrotask(() => {
+    const batch = pendingInternals.get(update);
+    pendingInternals.delete(update);
+    if (batch) update([...batch]);
+  });
+}
+
+/**
  * Keys on a focused port handle: Enter (or Space) starts a wire, then the arrow keys or Tab
  * pick the shaft, Enter connects, Escape cancels. Handled keys do not reach xyflow's node
  * (which would select the node or move it).
@@ -76,7 +113,8 @@ function onPortBlur(node: string, port: string) {
  * |shape|, a bar and the number; animated, the bar swings with Re(shape e^{iωt}) (slowed down).
  */
 function ModeMarkView({ id, mark, animate }: { id: string; mark: ModeMark; animate: boolean }) {
-  const style = { '--gs-amp': mark.amplitude.toFixed(3) } as CSSProperties;
+  // the period is set here, from the one constant the delays are computed with
+  const style = modeMarkVariables(mark) as CSSProperties;
   const delay = animate ? { animationDelay: `${animationDelay(mark).toFixed(3)}s` } : undefined;
   const degrees = Math.round((mark.phase * 180) / Math.PI);
   const text = formatNumber(mark.amplitude, 2);
@@ -133,13 +171,17 @@ function ComponentNodeView({ id, data, selected }: NodeProps<GearNode>) {
   const singleTarget = typeof single?.value === 'string' ? single.value : undefined;
   const facing = useEditor((s) => {
     if (singleTarget === undefined) return undefined;
-    const me = s.nodes.find((n) => n.id === id);
-    const other = s.nodes.find((n) => n.id === singleTarget);
+    const index = nodeIndex(s.nodes);
+    const me = index.get(id);
+    const other = index.get(singleTarget);
     return me && other ? sideToward(me.position, other.position) : undefined;
   });
   const updateNodeInternals = useUpdateNodeInternals();
+  // Not when mounted: xyflow measures a new node and its handles itself.
+  const mounted = useRef(false);
   useEffect(() => {
-    updateNodeInternals(id);
+    if (mounted.current) updateInternalsSoon(updateNodeInternals, id);
+    mounted.current = true;
   }, [facing, ports.length, id, updateNodeInternals]);
   const slots = layoutSlots(single && facing ? [{ ...single, side: facing }] : ports);
   const engaged = component.type === 'clutch' ? component.engaged : true;
@@ -235,4 +277,13 @@ function ComponentNodeView({ id, data, selected }: NodeProps<GearNode>) {
   );
 }
 
-export const ComponentNode = memo(ComponentNodeView);
+/**
+ * What a node draws depends on these props only (the rest comes from the stores): xyflow also
+ * passes its position and measured size, which change for every node when a drawing is measured
+ * or dragged, and redrawing 2,000 nodes then takes seconds.
+ */
+function sameDrawing(a: NodeProps<GearNode>, b: NodeProps<GearNode>): boolean {
+  return a.id === b.id && a.data === b.data && a.selected === b.selected;
+}
+
+export const ComponentNode = memo(ComponentNodeView, sameDrawing);

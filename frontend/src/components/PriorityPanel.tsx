@@ -31,6 +31,14 @@ const alongTheList: Modifier = ({ transform, draggingNodeRect, containerNodeRect
 const INSTRUCTIONS =
   'To reorder a state, press Space on its drag handle, move it with the up and down arrow keys, then press Space again to drop it, or Escape to cancel.';
 
+/**
+ * The drag handle's six dots as one path (six circles of radius 1.5): one element instead of
+ * nine in each of the rows, which a drawing of 1,000 shafts has 1,500 of.
+ */
+const GRIP = [3, 8, 13]
+  .flatMap((y) => [2.5, 7.5].map((x) => `M${String(x - 1.5)} ${String(y)}a1.5 1.5 0 1 0 3 0a1.5 1.5 0 1 0 -3 0`))
+  .join('');
+
 interface RowProps {
   state: StateEntry;
   index: number;
@@ -62,12 +70,7 @@ function PriorityRow({ state: s, index: i, place, count, q, onSelect, onMove }: 
         title="Drag to reorder (or Space, arrow keys, Space)"
       >
         <svg width="10" height="16" viewBox="0 0 10 16" aria-hidden="true">
-          {[3, 8, 13].map((y) => (
-            <g key={y}>
-              <circle cx="2.5" cy={y} r="1.5" />
-              <circle cx="7.5" cy={y} r="1.5" />
-            </g>
-          ))}
+          <path d={GRIP} />
         </svg>
       </button>
       <span className="gs-priority__index">{place}</span>

@@ -57,12 +57,16 @@ function Ground() {
   );
 }
 
+// computed once: a drawing of a long chain has hundreds of gears
+const PINION = gearPath(16, 25, 11, 9, 3);
+const WHEEL = gearPath(45.5, 25, 16, 13, 3);
+
 function SpurGear() {
   return (
     <>
-      <path d={gearPath(16, 25, 11, 9, 3)} fill="#dbeafe" stroke={CONNECTOR} strokeWidth="1.5" />
+      <path d={PINION} fill="#dbeafe" stroke={CONNECTOR} strokeWidth="1.5" />
       <circle cx="16" cy="25" r="3" fill={CONNECTOR} />
-      <path d={gearPath(45.5, 25, 16, 13, 3)} fill="#dbeafe" stroke={CONNECTOR} strokeWidth="1.5" />
+      <path d={WHEEL} fill="#dbeafe" stroke={CONNECTOR} strokeWidth="1.5" />
       <circle cx="45.5" cy="25" r="3.5" fill={CONNECTOR} />
     </>
   );

@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { fakeAnalysisAnswer } from '../store/testing';
 import {
@@ -9,9 +10,10 @@ import {
   csvText,
   DEFAULT_ANALYSIS_OPTIONS,
   defaultShift,
-  displacement,
   formatNumber,
+  MODE_PERIOD_S,
   modeMarks,
+  modeMarkVariables,
   modeRows,
   optionsProblem,
   plotFileName,
@@ -153,12 +155,23 @@ describe('modes', () => {
   });
 
   it('the animation: Re(shape e^{iωt}) at a 2 s period, the CSS delay from the phase', () => {
-    const m = { amplitude: 0.5, phase: Math.PI / 2 };
-    expect(displacement(m, 0)).toBeCloseTo(0);
-    expect(displacement(m, 1.5)).toBeCloseTo(0.5);
-    expect(displacement({ amplitude: 1, phase: 0 }, 1)).toBeCloseTo(-1);
+    expect(MODE_PERIOD_S).toBe(2);
     expect(animationDelay({ phase: 0 })).toBe(0);
     expect(animationDelay({ phase: Math.PI })).toBeCloseTo(-1);
+    expect(animationDelay({ phase: Math.PI / 2 })).toBeCloseTo(-0.5);
+    expect(modeMarkVariables({ amplitude: 0.5 })).toEqual({ '--gs-amp': '0.500', '--gs-mode-period': '2s' });
+  });
+
+  it('the stylesheet takes the period from --gs-mode-period (no second constant to keep in step)', () => {
+    const css = readFileSync(new URL('../styles/analysis.css', import.meta.url), 'utf8');
+    const animations = [...css.matchAll(/\.gs-mode-mark--animate[^{]*\{([^}]*)\}/g)]
+      .map((m) => m[1] ?? '')
+      .filter((rule) => /gs-mode-(swing|pulse)/.test(rule));
+    expect(animations).toHaveLength(2);
+    for (const rule of animations) {
+      expect(rule).toMatch(/animation:[^;]*calc\(var\(--gs-mode-period\) \/ 2\)[^;]*alternate/);
+      expect(rule).not.toMatch(/\d+(\.\d+)?m?s\b/);
+    }
   });
 });
 

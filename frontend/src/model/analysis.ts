@@ -216,12 +216,18 @@ export function stateKinds(answer: Pick<AnalysisAnswer, 'states'>): Record<strin
   return Object.fromEntries(answer.states.map((s) => [s.id, s.kind]));
 }
 
-/** The period (s) of the animated shape: every mode slowed down (or sped up) to it. */
+/**
+ * The period (s) of the animated shape: every mode slowed down (or sped up) to it. The one source
+ * of the period: the stylesheet's animation reads it from `--gs-mode-period` (see modeMarkVariables).
+ */
 export const MODE_PERIOD_S = 2;
 
-/** Re(shape e^{i ω t}) with the mode's ω slowed to MODE_PERIOD_S: the mark's size at time t (s), -1..1. */
-export function displacement(mark: Pick<ModeMark, 'amplitude' | 'phase'>, t: number, period = MODE_PERIOD_S): number {
-  return mark.amplitude * Math.cos((2 * Math.PI * t) / period + mark.phase);
+/**
+ * The CSS custom properties of a mark: `--gs-amp` (|shape|, 0..1) scales its halo and bar, and
+ * `--gs-mode-period` is the period the stylesheet's swing animation runs at (half of it each way).
+ */
+export function modeMarkVariables(mark: Pick<ModeMark, 'amplitude'>, period = MODE_PERIOD_S): Record<string, string> {
+  return { '--gs-amp': mark.amplitude.toFixed(3), '--gs-mode-period': `${String(period)}s` };
 }
 
 /**

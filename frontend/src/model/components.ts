@@ -144,10 +144,6 @@ export function isComponentType(value: unknown): value is ComponentType {
   return typeof value === 'string' && (PALETTE_ORDER as string[]).includes(value);
 }
 
-export function isShaftType(type: ComponentType): type is 'rigid_shaft' | 'flexible_shaft' {
-  return type === 'rigid_shaft' || type === 'flexible_shaft';
-}
-
 // ---- new components and ids ----------------------------------------------------------------
 
 export const ID_PATTERN = new RegExp(LIMITS.id_pattern);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createComponent, setPort } from './components';
-import { canConnect, checkConnection, shaftsForPort } from './connections';
+import { checkConnection, shaftsForPort } from './connections';
 import { TARGET_HANDLE } from './document';
 import type { DraftComponent } from './types';
 
@@ -58,7 +58,7 @@ describe('connection rules', () => {
   });
 
   it('connects a torsion sensor only to a flexible shaft', () => {
-    expect(canConnect(components, to('dphi', 'flexible_shaft', 'fs'))).toBe(true);
+    expect(checkConnection(components, to('dphi', 'flexible_shaft', 'fs')).ok).toBe(true);
     const r = checkConnection(components, to('dphi', 'flexible_shaft', 'w1'));
     expect(r.ok).toBe(false);
     expect(!r.ok && r.reason).toMatch(/only to a flexible shaft/);
@@ -87,9 +87,8 @@ describe('connection rules', () => {
     const r = checkConnection(components, { source: 'w1', sourceHandle: TARGET_HANDLE, target: 'w2', targetHandle: TARGET_HANDLE });
     expect(r.ok).toBe(false);
     expect(!r.ok && r.reason).toMatch(/Shafts are not wired/);
-    expect(canConnect(components, { source: 'w1', sourceHandle: TARGET_HANDLE, target: 'fs', targetHandle: TARGET_HANDLE })).toBe(
-      false,
-    );
+    const toFlexible = { source: 'w1', sourceHandle: TARGET_HANDLE, target: 'fs', targetHandle: TARGET_HANDLE };
+    expect(checkConnection(components, toFlexible).ok).toBe(false);
   });
 
   it('refuses a second wire on one port', () => {
@@ -97,33 +96,33 @@ describe('connection rules', () => {
     const r = checkConnection(wired, to('gear1', 'primary', 'w2'));
     expect(r.ok).toBe(false);
     expect(!r.ok && r.reason).toMatch(/already connected to w1/);
-    expect(canConnect(wired, to('gear1', 'secondary', 'w2'))).toBe(true);
+    expect(checkConnection(wired, to('gear1', 'secondary', 'w2')).ok).toBe(true);
   });
 
   it('lets a port whose shaft was deleted be wired again', () => {
     const wired = components.map((c) => (c.id === 'gear1' ? setPort(c, 'primary', 'gone') : c));
-    expect(canConnect(wired, to('gear1', 'primary', 'w2'))).toBe(true);
+    expect(checkConnection(wired, to('gear1', 'primary', 'w2')).ok).toBe(true);
   });
 
   it('refuses unknown handles, unknown nodes, connectors as targets and self connections', () => {
-    expect(canConnect(components, to('gear1', 'tertiary', 'w1'))).toBe(false);
-    expect(canConnect(components, to('gear1', 'primary', 'nope'))).toBe(false);
-    expect(canConnect(components, to('gear1', 'primary', 'T', null))).toBe(false);
-    expect(canConnect(components, to('fs', 'a', 'fs'))).toBe(false);
+    expect(checkConnection(components, to('gear1', 'tertiary', 'w1')).ok).toBe(false);
+    expect(checkConnection(components, to('gear1', 'primary', 'nope')).ok).toBe(false);
+    expect(checkConnection(components, to('gear1', 'primary', 'T', null)).ok).toBe(false);
+    expect(checkConnection(components, to('fs', 'a', 'fs')).ok).toBe(false);
   });
 
   it('knows only the planetary members that exist', () => {
     const noRing = components.map((c) =>
       c.id === 'pg' && c.type === 'planetary_gear' ? { ...c, ports: { sun: null, carrier: null } } : c,
     );
-    expect(canConnect(noRing, to('pg', 'ring', 'w1'))).toBe(false);
-    expect(canConnect(noRing, to('pg', 'planet-1', 'w1'))).toBe(false);
+    expect(checkConnection(noRing, to('pg', 'ring', 'w1')).ok).toBe(false);
+    expect(checkConnection(noRing, to('pg', 'planet-1', 'w1')).ok).toBe(false);
     const withPlanets = components.map(
       (c): DraftComponent =>
         c.id === 'pg' && c.type === 'planetary_gear' ? { ...c, ports: { planets: [null] } } : c,
     );
-    expect(canConnect(withPlanets, to('pg', 'planet-1', 'w1'))).toBe(true);
-    expect(canConnect(withPlanets, to('pg', 'planet-2', 'w1'))).toBe(false);
+    expect(checkConnection(withPlanets, to('pg', 'planet-1', 'w1')).ok).toBe(true);
+    expect(checkConnection(withPlanets, to('pg', 'planet-2', 'w1')).ok).toBe(false);
   });
 });
 
@@ -159,7 +158,8 @@ describe('shafts a port may take', () => {
   it('agrees with checkConnection for a free port', () => {
     for (const target of ['w1', 'w2', 'w10', 'fs', 'gear1', 'dphi']) {
       const allowed = shaftsForPort(components, 'gear1', 'secondary').includes(target);
-      expect(canConnect(components, { source: 'gear1', sourceHandle: 'secondary', target, targetHandle: TARGET_HANDLE })).toBe(allowed);
+      const request = { source: 'gear1', sourceHandle: 'secondary', target, targetHandle: TARGET_HANDLE };
+      expect(checkConnection(components, request).ok).toBe(allowed);
     }
   });
 });

@@ -81,10 +81,6 @@ export function checkConnection(
   return { ok: true, port: { node: port.component.id, handle: port.slot.key }, shaft: shaft.id };
 }
 
-export function canConnect(components: readonly DraftComponent[] | Lookup, request: ConnectionRequest): boolean {
-  return checkConnection(components, request).ok;
-}
-
 /** Ids in natural order: w2 before w10. */
 const byId = (a: string, b: string) => a.localeCompare(b, 'en', { numeric: true });
 

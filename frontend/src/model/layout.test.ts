@@ -1,11 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { portSlots } from './components';
 import type { Rect } from './geometry';
+import type { ElkNode } from 'elkjs/lib/elk-api';
 import {
   buildLayoutGraph,
+  cutIntoRows,
   footprintRect,
+  LARGE_LAYOUT,
   layoutPositions,
   needsLayout,
+  ROW_GAP,
   shouldWrap,
   withPositions,
   type Positions,
@@ -122,6 +126,88 @@ describe('automatic layout', () => {
     const [width, height] = [Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)];
     expect(width / height).toBeLessThan(3);
     expect(shouldWrap(width, height)).toBe(false);
+  });
+
+  it('cuts a long chain into rows itself, after one ELK run, nothing overlapping (issue 17)', async () => {
+    const n = 300;
+    const doc = chain(n);
+    expect(buildLayoutGraph(doc).graph.children?.length).toBeGreaterThanOrEqual(LARGE_LAYOUT);
+    const positions = await layoutPositions(doc);
+    const measures = performance.getEntriesByName('gearspace:layout', 'measure') as PerformanceMeasure[];
+    expect((measures.at(-1)?.detail as { runs: number } | undefined)?.runs).toBe(1);
+    expect(Object.keys(positions).sort()).toEqual(doc.components.map((c) => c.id).sort());
+    expect(overlapping(doc, positions)).toEqual([]);
+    const shafts = Array.from({ length: n }, (_, i) => at(positions, `s${i + 1}`));
+    const rows = [...new Set(shafts.map((p) => p.y))].sort((a, b) => a - b);
+    expect(rows.length).toBeGreaterThan(8);
+    const reading = shafts
+      .map((p, i) => ({ ...p, i }))
+      .sort((a, b) => a.y - b.y || a.x - b.x)
+      .map((p) => p.i);
+    expect(reading).toEqual(Array.from({ length: n }, (_, i) => i));
+    for (let i = 1; i < n; i += 1) {
+      const connector = at(positions, i % 2 === 1 ? `f${i}` : `g${i}`);
+      const [left, right] = [shafts[i - 1], shafts[i]];
+      if (left?.y === right?.y) {
+        expect(connector.x).toBeGreaterThan(left?.x ?? Infinity);
+        expect(connector.x).toBeLessThan(right?.x ?? -Infinity);
+        expect(Math.abs(connector.y - (left?.y ?? Infinity))).toBeLessThan(20);
+      }
+    }
+    // every row starts at the left, as lines of text do
+    const firsts = rows.map((y) => Math.min(...shafts.filter((p) => p.y === y).map((p) => p.x)));
+    expect(Math.max(...firsts) - Math.min(...firsts)).toBeLessThan(150);
+    const xs = Object.values(positions).map((p) => p.x);
+    const ys = Object.values(positions).map((p) => p.y);
+    const [width, height] = [Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)];
+    expect(width / height).toBeGreaterThan(1);
+    expect(width / height).toBeLessThan(2.5);
+  }, 60_000);
+
+  it('builds the graph of a chain of 3,000 shafts in linear time (issue 17: it took minutes)', () => {
+    const doc = chain(3000);
+    const started = performance.now();
+    const { graph } = buildLayoutGraph(doc);
+    // quadratic (every component scanned for each shaft) this took about 40 s; linear, well under 1 s
+    expect(performance.now() - started).toBeLessThan(10_000);
+    expect(graph.children?.slice(0, 5).map((c) => c.id)).toEqual(['s1', 'f1', 's2', 'g2', 's3']);
+    expect(graph.children?.at(-1)?.id).toBe('s3000');
+    expect(graph.edges).toHaveLength(2 * 2999);
+  }, 60_000);
+
+  it('cutIntoRows: rows of equal length from the left, one below the other, shaped like a screen', () => {
+    // a row of 40 layers; layer 7 holds two nodes, one above the other (one centre line)
+    const children: ElkNode[] = Array.from({ length: 40 }, (_, i) => ({
+      id: `n${i}`,
+      x: 12 + 130 * i,
+      y: 40,
+      width: 100,
+      height: 50,
+    }));
+    children.push({ id: 'n7b', x: 12 + 130 * 7 + 20, y: 110, width: 60, height: 30 });
+    const cut = cutIntoRows({ id: 'root', x: 0, y: 0, width: 12 + 130 * 40 - 30 + 12, height: 152, children });
+    const byId = new Map((cut.children ?? []).map((c) => [c.id, c]));
+    const rowYs = [...new Set(Array.from({ length: 40 }, (_, i) => byId.get(`n${i}`)?.y))];
+    expect(rowYs.length).toBeGreaterThan(2);
+    // reading order is the old order, every row starts at the left edge
+    const order = Array.from({ length: 40 }, (_, i) => `n${i}`).sort((a, b) => {
+      const [p, q] = [byId.get(a), byId.get(b)];
+      return (p?.y ?? 0) - (q?.y ?? 0) || (p?.x ?? 0) - (q?.x ?? 0);
+    });
+    expect(order).toEqual(Array.from({ length: 40 }, (_, i) => `n${i}`));
+    for (const y of rowYs) {
+      const xs = (cut.children ?? []).filter((c) => c.y === y).map((c) => c.x ?? 0);
+      expect(Math.min(...xs)).toBe(12);
+    }
+    // the layer stays together, its nodes where they were relative to each other
+    const [a, b] = [byId.get('n7'), byId.get('n7b')];
+    expect((b?.x ?? 0) - (a?.x ?? 0)).toBe(20);
+    expect((b?.y ?? 0) - (a?.y ?? 0)).toBe(70);
+    // rows do not overlap: the next row starts ROW_GAP below the lowest node of the one before
+    const sorted = [...rowYs].sort((p, q) => (p ?? 0) - (q ?? 0));
+    expect((sorted[1] ?? 0) - (sorted[0] ?? 0)).toBeGreaterThanOrEqual(50 + ROW_GAP);
+    expect((cut.width ?? 0) / (cut.height ?? 1)).toBeGreaterThan(1);
+    expect((cut.width ?? 0) / (cut.height ?? 1)).toBeLessThan(2.5);
   });
 
   it('wraps only drawings much wider than a large screen', () => {

@@ -15,7 +15,9 @@
 //    input) and ELK keeps that order where it can, which makes the result deterministic.
 //
 // The result maps back to the canvas positions of every component (node centres, as the canvas
-// uses nodeOrigin [0.5, 0.5]).
+// uses nodeOrigin [0.5, 0.5]). A drawing too long for one row is cut into rows: by ELK's graph
+// wrapping (a second run), or for a large graph (a chain of hundreds of shafts) by cutIntoRows
+// here, from the first run: ELK takes seconds for each run of a graph that large (issue 17).
 import type { ELK, ElkExtendedEdge, ElkNode, ElkPort } from 'elkjs/lib/elk-api';
 import { portSlots, type Side } from './components';
 import { NODE_SIZE, type Rect } from './geometry';
@@ -27,7 +29,7 @@ export type Positions = Record<string, { x: number; y: number }>;
 const GAP_SATELLITE = 26; // between a shaft and the inputs above / sensors below it
 const GAP_ROW = 18; // between satellites side by side
 const PORT_LABEL_CHAR = 5.5; // width of a character of a port's short label ("prim", "a", "C")
-const CAPTION_GAP = 5; // the caption starts 5 px below the symbol (styles.css .gs-node__caption)
+const CAPTION_GAP = 5; // the caption starts 5 px below the symbol (styles/canvas.css .gs-node__caption)
 const CAPTION_LOW = 11; // ... 16 px when the node has ports at the bottom
 const ID_LINE = 16;
 const LABEL_LINES = 26; // two lines of 10 px text
@@ -111,25 +113,32 @@ interface Box {
   offsets: Map<string, { x: number; y: number }>;
 }
 
-function row(members: DraftComponent[]): { width: number; height: number } {
-  const fs = members.map(footprint);
+type FootprintOf = (c: DraftComponent) => Footprint;
+
+function row(members: DraftComponent[], footprintOf: FootprintOf): { width: number; height: number } {
+  const fs = members.map(footprintOf);
   return {
     width: fs.reduce((w, f) => w + f.width, 0) + GAP_ROW * Math.max(0, fs.length - 1),
     height: Math.max(0, ...fs.map((f) => f.height)),
   };
 }
 
-function makeBox(main: DraftComponent, above: DraftComponent[], below: DraftComponent[]): Box {
-  const f = footprint(main);
-  const top = row(above);
-  const bottom = row(below);
+function makeBox(
+  main: DraftComponent,
+  above: DraftComponent[],
+  below: DraftComponent[],
+  footprintOf: FootprintOf,
+): Box {
+  const f = footprintOf(main);
+  const top = row(above, footprintOf);
+  const bottom = row(below, footprintOf);
   const width = Math.max(f.width, top.width, bottom.width);
   const offsets = new Map<string, { x: number; y: number }>();
   let y = 0;
   const place = (members: DraftComponent[], rowWidth: number, rowHeight: number) => {
     let x = (width - rowWidth) / 2;
     for (const m of members) {
-      const mf = footprint(m);
+      const mf = footprintOf(m);
       offsets.set(m.id, { x, y: y + (rowHeight - mf.height) });
       x += mf.width + GAP_ROW;
     }
@@ -145,7 +154,7 @@ function makeBox(main: DraftComponent, above: DraftComponent[], below: DraftComp
     let x = (width - bottom.width) / 2;
     for (const m of below) {
       offsets.set(m.id, { x, y });
-      x += footprint(m).width + GAP_ROW;
+      x += footprintOf(m).width + GAP_ROW;
     }
     y += bottom.height;
   }
@@ -229,25 +238,42 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
       order.push(id);
     }
   };
+  // the connectors at each shaft, in document order (indexed once: a scan of every component
+  // per shaft made a chain of 1,000 shafts take seconds here)
+  const connectorsAt = new Map<string, string[]>();
+  for (const c of doc.components) {
+    if (c.type === 'rigid_shaft' || satellites.has(c.id)) continue;
+    const shafts = new Set(portSlots(c).map((s) => s.value));
+    for (const shaft of shafts) {
+      if (typeof shaft !== 'string') continue;
+      const list = connectorsAt.get(shaft);
+      if (list) list.push(c.id);
+      else connectorsAt.set(shaft, [c.id]);
+    }
+  }
   for (const shaft of flowOrder(doc)) {
     put(shaft);
-    for (const c of doc.components) {
-      if (c.type === 'rigid_shaft' || satellites.has(c.id)) continue;
-      if (portSlots(c).some((s) => s.value === shaft)) put(c.id);
-    }
+    for (const id of connectorsAt.get(shaft) ?? []) put(id);
   }
   for (const c of doc.components) put(c.id);
 
+  // each footprint once (they take the port slots apart)
+  const footprints = new Map<DraftComponent, Footprint>();
+  const footprintOf = (c: DraftComponent) => {
+    let f = footprints.get(c);
+    if (!f) footprints.set(c, (f = footprint(c)));
+    return f;
+  };
   const boxes = new Map<string, Box>();
   const children: ElkNode[] = [];
   const edges: ElkExtendedEdge[] = [];
   for (const id of order) {
     const c = byId.get(id);
     if (!c) continue;
-    const box = makeBox(c, above.get(id) ?? [], below.get(id) ?? []);
+    const box = makeBox(c, above.get(id) ?? [], below.get(id) ?? [], footprintOf);
     boxes.set(id, box);
     const offset = box.offsets.get(id) ?? { x: 0, y: 0 };
-    const f = footprint(c);
+    const f = footprintOf(c);
     const size = NODE_SIZE[c.type];
     const sx = offset.x + f.symbolX;
     const sy = offset.y + f.symbolY;
@@ -368,16 +394,95 @@ export function shouldWrap(width: number, height: number): boolean {
 }
 
 /**
+ * Graphs of this many ELK nodes or more (a chain of 150 shafts; no preset comes near) are cut
+ * into rows here (cutIntoRows) instead of being laid out a second time by ELK with its graph
+ * wrapping: each ELK run of a graph that large takes seconds.
+ */
+export const LARGE_LAYOUT = 300;
+/** The vertical gap between the rows that cutIntoRows makes. */
+export const ROW_GAP = 60;
+
+/** The bounds of nodes laid out by ELK. */
+function boundsOf(nodes: readonly ElkNode[]): { left: number; right: number; top: number; bottom: number } {
+  const out = { left: Infinity, right: -Infinity, top: Infinity, bottom: -Infinity };
+  for (const c of nodes) {
+    out.left = Math.min(out.left, c.x ?? 0);
+    out.right = Math.max(out.right, (c.x ?? 0) + (c.width ?? 0));
+    out.top = Math.min(out.top, c.y ?? 0);
+    out.bottom = Math.max(out.bottom, (c.y ?? 0) + (c.height ?? 0));
+  }
+  return out;
+}
+
+/** The nodes of a one-row layout cut into `count` rows of equal length (see cutIntoRows). */
+function cutInto(nodes: readonly ElkNode[], count: number): ElkNode[] {
+  const all = boundsOf(nodes);
+  const length = (all.right - all.left) / count;
+  const rowOf = (c: ElkNode) =>
+    Math.max(0, Math.min(count - 1, Math.floor(((c.x ?? 0) + (c.width ?? 0) / 2 - all.left) / length)));
+  const rows: ElkNode[][] = Array.from({ length: count }, () => []);
+  for (const c of nodes) rows[rowOf(c)]?.push(c);
+  const out: ElkNode[] = [];
+  let y = all.top;
+  for (const row of rows) {
+    if (row.length === 0) continue; // (an empty row takes no room)
+    const b = boundsOf(row);
+    for (const c of row) out.push({ ...c, x: (c.x ?? 0) - b.left + all.left, y: (c.y ?? 0) - b.top + y });
+    y += b.bottom - b.top + ROW_GAP;
+  }
+  return out;
+}
+
+/**
+ * A one-row layout cut into rows that read like lines of text: the nodes keep their places
+ * within their row, every row starts at the left, each below the one before, and the number of
+ * rows gives the drawing the shape closest to WRAP_OPTIONS' (width / height: elk.aspectRatio).
+ * A node goes to the row of its centre, so the nodes of a layer (ELK centres them on one line)
+ * stay together.
+ */
+export function cutIntoRows(result: ElkNode): ElkNode {
+  const children = result.children ?? [];
+  if (children.length === 0) return result;
+  const aspect = Number(WRAP_OPTIONS['elk.aspectRatio']);
+  let best: { nodes: ElkNode[]; miss: number } | undefined;
+  for (let count = 1; count <= Math.ceil(Math.sqrt(children.length)) + 1; count += 1) {
+    const nodes = cutInto(children, count);
+    const b = boundsOf(nodes);
+    const miss = Math.abs(Math.log((b.right - b.left) / Math.max(1, b.bottom - b.top) / aspect));
+    if (!best || miss < best.miss) best = { nodes, miss };
+  }
+  const nodes = best?.nodes ?? children;
+  // the padding ELK left around the drawing stays
+  const before = boundsOf(children);
+  const after = boundsOf(nodes);
+  return {
+    ...result,
+    children: nodes,
+    width: after.right + (result.width ?? before.right) - before.right,
+    height: after.bottom + (result.height ?? before.bottom) - before.bottom,
+  };
+}
+
+/**
  * Lay the document out with ELK: the canvas position of every component. Along the power flow
  * in one row; a row too long for the screen is cut into rows that read like lines of text
- * (left to right, then the next row from the left).
+ * (left to right, then the next row from the left). Leaves a performance measure
+ * "gearspace:layout" (detail: the number of ELK runs), which benchmarks/editor_open.py reads.
  */
 export async function layoutPositions(doc: DraftDocument): Promise<Positions> {
+  const start = performance.now();
+  const done = (positions: Positions, runs: number) => {
+    performance.measure('gearspace:layout', { start, end: performance.now(), detail: { runs } });
+    return positions;
+  };
   const layout = buildLayoutGraph(doc);
   const engine = await elk();
   const result = await engine.layout(layout.graph);
-  if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return positionsFromLayout(layout, result);
+  if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return done(positionsFromLayout(layout, result), 1);
+  if ((layout.graph.children?.length ?? 0) >= LARGE_LAYOUT) {
+    return done(positionsFromLayout(layout, cutIntoRows(result)), 1);
+  }
   const wrapped = buildLayoutGraph(doc);
   wrapped.graph.layoutOptions = { ...wrapped.graph.layoutOptions, ...WRAP_OPTIONS };
-  return positionsFromLayout(wrapped, await engine.layout(wrapped.graph));
+  return done(positionsFromLayout(wrapped, await engine.layout(wrapped.graph)), 2);
 }

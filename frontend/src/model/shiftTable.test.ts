@@ -1,24 +1,23 @@
 import { describe, expect, it } from 'vitest';
-import { fakeMode } from '../store/testing';
+import { fakeGear } from '../store/testing';
 import { documentToGraph, graphToDocument, modelKey, parseDocument } from './document';
 import {
-  addMode,
-  applyMode,
+  addGear,
   cellName,
   cleanShiftTable,
   drawingEngagement,
   driveKey,
-  foundRows,
   formatQuantity,
+  foundRows,
+  gearDetails,
   gearOrder,
-  keepModes,
-  modeDetails,
-  modesKey,
-  nextModeName,
+  gearsKey,
+  keepGears,
+  nextGearName,
   normalizeTable,
-  removeMode,
+  removeGear,
+  renameGear,
   renameInShiftTable,
-  renameMode,
   rigidShafts,
   sameEngagement,
   setEnds,
@@ -29,9 +28,10 @@ import {
   toggleShaft,
   uniqueName,
   validationKey,
+  withEngagement,
 } from './shiftTable';
 import { example } from './testing';
-import type { DraftDocument, ModeResult, ModesAnswer, ShiftTable } from './types';
+import type { DraftDocument, GearResult, ShiftTable, ShiftTableAnswer } from './types';
 
 const TABLE: ShiftTable = {
   input: 'input',
@@ -51,15 +51,15 @@ function eightSpeed(table: ShiftTable | null = TABLE): DraftDocument {
 
 const q = (value: number | null, exact: string | null = null, symbolic: string | null = null) => ({ exact, value, symbolic, latex: null });
 
-function answer(): ModesAnswer {
+function answer(): ShiftTableAnswer {
   return {
     input: 'input',
     output: 'output',
     shift_elements: ['brake_A', 'brake_B', 'clutch_C', 'clutch_D', 'clutch_E'],
     shafts: ['input', 'output'],
-    modes: [
-      { ...fakeMode('1', ['brake_A', 'brake_B', 'clutch_C'], null), status: 'gear', dof: 1, ratio: q(108 / 23, '108/23') },
-      { ...fakeMode('2', ['clutch_E', 'brake_A', 'brake_B'], null), status: 'gear', dof: 1, ratio: q(3.1429, '22/7') },
+    gears: [
+      { ...fakeGear('1', ['brake_A', 'brake_B', 'clutch_C'], null), status: 'gear', dof: 1, ratio: q(108 / 23, '108/23') },
+      { ...fakeGear('2', ['clutch_E', 'brake_A', 'brake_B'], null), status: 'gear', dof: 1, ratio: q(3.1429, '22/7') },
     ],
     steps: [{ from: '1', to: '2', step: q(1.494, '1.494'), released: ['clutch_C'], applied: ['clutch_E'], single_element: true }],
     spread: q(7.0, '7'),
@@ -77,19 +77,19 @@ describe('shift table: editing', () => {
     expect(rigidShafts(doc.components).map((s) => s.id)).not.toContain('PS1');
   });
 
-  it('adds, names, toggles and removes modes', () => {
-    let t = addMode(undefined);
+  it('adds, names, toggles and removes gears', () => {
+    let t = addGear(undefined);
     expect(t).toEqual({ modes: [{ name: '1', engaged: [] }] });
-    t = addMode(t);
+    t = addGear(t);
     expect(t.modes.map((m) => m.name)).toEqual(['1', '2']);
-    const renamed = renameMode(t, 0, 'R');
+    const renamed = renameGear(t, 0, 'R');
     expect(renamed.ok).toBe(true);
     if (!renamed.ok) return;
     t = renamed.table;
-    expect(nextModeName(t)).toBe('1');
-    expect(renameMode(t, 1, 'R')).toEqual({ ok: false, message: 'Another mode is called "R".' });
-    expect(renameMode(t, 1, ' ')).toMatchObject({ ok: false });
-    expect(renameMode(t, 1, 'x'.repeat(41))).toMatchObject({ ok: false });
+    expect(nextGearName(t)).toBe('1');
+    expect(renameGear(t, 1, 'R')).toEqual({ ok: false, message: 'Another gear is called "R".' });
+    expect(renameGear(t, 1, ' ')).toMatchObject({ ok: false });
+    expect(renameGear(t, 1, 'x'.repeat(41))).toMatchObject({ ok: false });
     const order = ['a', 'b', 'c'];
     t = toggleElement(t, 1, 'c', order);
     t = toggleElement(t, 1, 'a', order);
@@ -98,10 +98,10 @@ describe('shift table: editing', () => {
     expect(t.modes[1]?.engaged).toEqual(['a']);
     t = toggleElement(t, 5, 'c', order);
     expect(t.modes).toHaveLength(2);
-    const removed = removeMode(t, 0);
+    const removed = removeGear(t, 0);
     expect(removed?.modes.map((m) => m.name)).toEqual(['2']);
     // a table with nothing left in it is no table
-    expect(removed && removeMode(removed, 0)).toBeUndefined();
+    expect(removed && removeGear(removed, 0)).toBeUndefined();
   });
 
   it('sets and clears the input and output (keys in the schema order)', () => {
@@ -113,26 +113,26 @@ describe('shift table: editing', () => {
     expect(normalizeTable({ modes: [], shafts: ['mg1'] })).toEqual({ modes: [], shafts: ['mg1'] });
   });
 
-  it('unique names for kept modes', () => {
+  it('unique names for kept gears', () => {
     expect(uniqueName('1', new Set(['1']))).toBe('1 (2)');
     expect(uniqueName('1', new Set(['1', '1 (2)']))).toBe('1 (3)');
-    expect(uniqueName('', new Set())).toBe('mode');
+    expect(uniqueName('', new Set())).toBe('gear');
     expect(uniqueName('x'.repeat(40), new Set(['x'.repeat(40)]))).toHaveLength(40);
   });
 
-  it('keeps found modes whose engagement the table does not have', () => {
-    const t = keepModes(TABLE, [
+  it('keeps found gears whose engagement the table does not have', () => {
+    const t = keepGears(TABLE, [
       { name: 'A+B+C', engaged: ['clutch_C', 'brake_A', 'brake_B'] },
       { name: '1', engaged: ['brake_A', 'clutch_D'] },
     ]);
     expect(t?.modes.map((m) => m.name)).toEqual(['1', '2', '1 (2)']);
-    expect(keepModes(TABLE, [{ name: 'x', engaged: ['brake_B', 'brake_A', 'clutch_E'] }])).toBe(TABLE);
-    expect(keepModes(undefined, [])).toBeUndefined();
+    expect(keepGears(TABLE, [{ name: 'x', engaged: ['brake_B', 'brake_A', 'clutch_E'] }])).toBe(TABLE);
+    expect(keepGears(undefined, [])).toBeUndefined();
   });
 
-  it('applies a mode to the drawing: every clutch engaged exactly when the mode has it', () => {
+  it('applies a gear to the drawing: every clutch engaged exactly when the gear has it', () => {
     const doc = eightSpeed();
-    const out = applyMode(doc.components, ['clutch_D', 'clutch_E', 'brake_A']);
+    const out = withEngagement(doc.components, ['clutch_D', 'clutch_E', 'brake_A']);
     expect(drawingEngagement(out)).toEqual(['brake_A', 'clutch_D', 'clutch_E']);
     // untouched components are the same objects
     expect(out[0]).toBe(doc.components[0]);
@@ -196,9 +196,9 @@ describe('shift table: in the document', () => {
     expect(validationKey(without)).toBe(modelKey(without));
   });
 
-  it("the analysis' keys: applying a mode keeps the drive, the table's modes have their own key", () => {
+  it("the analysis' keys: applying a gear keeps the drive, the table's gears have their own key", () => {
     const doc = eightSpeed();
-    const applied = { ...doc, components: applyMode(doc.components, ['clutch_D']) };
+    const applied = { ...doc, components: withEngagement(doc.components, ['clutch_D']) };
     expect(modelKey(applied)).not.toBe(modelKey(doc));
     expect(driveKey(applied)).toBe(driveKey(doc));
     expect(driveKey({ ...doc, shift_table: { ...TABLE, output: 'carrier3' } })).not.toBe(driveKey(doc));
@@ -206,7 +206,7 @@ describe('shift table: in the document', () => {
     const ps1 = teeth.components.find((c) => c.id === 'PS1');
     if (ps1?.type === 'planetary_gear') ps1.teeth_ring = 100;
     expect(driveKey(teeth)).not.toBe(driveKey(doc));
-    expect(modesKey({ ...doc, shift_table: addMode(TABLE) })).not.toBe(modesKey(doc));
+    expect(gearsKey({ ...doc, shift_table: addGear(TABLE) })).not.toBe(gearsKey(doc));
   });
 });
 
@@ -240,28 +240,28 @@ describe('shift table: rows from an answer', () => {
   });
 
   it('status in words', () => {
-    const m = fakeMode('x', [], null);
+    const m = fakeGear('x', [], null);
     expect(statusText({ ...m, status: 'multi_dof' })).toBe('multi-DOF');
     expect(statusText({ ...m, status: 'locked' })).toBe('locked');
     expect(statusText(m)).toBe('neutral');
-    expect(statusText(fakeMode('R', [], -3.3))).toBe('gear (reverse)');
-    expect(statusText(fakeMode('1', [], 4.7))).toBe('gear');
+    expect(statusText(fakeGear('R', [], -3.3))).toBe('gear (reverse)');
+    expect(statusText(fakeGear('1', [], 4.7))).toBe('gear');
   });
 
   it('rows found: each engagement once, gears first by falling ratio, with their table names', () => {
     const a = answer();
-    a.modes = [
-      fakeMode('none', [], null, 'enumerated'),
-      fakeMode('R', ['clutch_D'], -3.3, 'enumerated'),
-      fakeMode('A+B+E', ['brake_A', 'brake_B', 'clutch_E'], 3.1429, 'enumerated'),
-      fakeMode('A+B+C', ['brake_A', 'brake_B', 'clutch_C'], 4.6957, 'enumerated'),
-      fakeMode('1', ['clutch_C', 'brake_A', 'brake_B'], 4.6957, 'table'),
+    a.gears = [
+      fakeGear('none', [], null, 'enumerated'),
+      fakeGear('R', ['clutch_D'], -3.3, 'enumerated'),
+      fakeGear('A+B+E', ['brake_A', 'brake_B', 'clutch_E'], 3.1429, 'enumerated'),
+      fakeGear('A+B+C', ['brake_A', 'brake_B', 'clutch_C'], 4.6957, 'enumerated'),
+      fakeGear('1', ['clutch_C', 'brake_A', 'brake_B'], 4.6957, 'table'),
     ];
     const rows = foundRows(a, TABLE);
     expect(rows.map((r) => r.name)).toEqual(['A+B+C', 'A+B+E', 'R', 'none']);
     expect(rows.map((r) => r.inTable)).toEqual(['1', '2', undefined, undefined]);
     expect(rows[0]?.step.text).toBe('—');
-    expect(gearOrder(a.modes).map((m) => m.name)).toEqual(['A+B+C', '1', 'A+B+E', 'R', 'none']);
+    expect(gearOrder(a.gears).map((g) => g.name)).toEqual(['A+B+C', '1', 'A+B+E', 'R', 'none']);
   });
 
   it('names the cell buttons', () => {
@@ -269,7 +269,7 @@ describe('shift table: rows from an answer', () => {
   });
 });
 
-describe('shift table: a mode in detail', () => {
+describe('shift table: a gear in detail', () => {
   const speeds = (rows: string[], coordinates: string[], exact: string[][], value: number[][]) => ({
     rows,
     coordinates,
@@ -279,8 +279,8 @@ describe('shift table: a mode in detail', () => {
   });
 
   it('writes a power-split lever relation over the free speeds', () => {
-    const result: ModeResult = {
-      ...fakeMode('Power split', [], null),
+    const result: GearResult = {
+      ...fakeGear('Power split', [], null),
       status: 'multi_dof',
       speeds: speeds(
         ['engine', 'output', 'mg1'],
@@ -290,21 +290,21 @@ describe('shift table: a mode in detail', () => {
       ),
       reaction_torques: { T_mg1: q(-5 / 18, '-5/18'), T_mg2: null },
     };
-    const details = modeDetails(result, 'engine');
+    const details = gearDetails(result, 'engine');
     expect(details.speeds.map((l) => l.text)).toEqual(['mg1 = 3.6000 engine − 8.4961 output']);
     expect(details.speeds[0]?.title).toContain('exactly 18/5');
     expect(details.torques.map((l) => l.text)).toEqual(['T_mg1: -0.2778', 'T_mg2: not unique']);
   });
 
   it('writes a gear per unit input speed, with slips and element torques', () => {
-    const result: ModeResult = {
-      ...fakeMode('1', ['brake'], 3.6),
+    const result: GearResult = {
+      ...fakeGear('1', ['brake'], 3.6),
       speeds: speeds(['sun', 'carrier'], ['sun'], [['1'], ['5/18']], [[1], [5 / 18]]),
       slip_speeds: { lock: q(13 / 18, '13/18'), free: null },
       element_torques: { brake: q(2.6, '13/5') },
       output_torque: q(-3.6, '-18/5'),
     };
-    const details = modeDetails(result, 'sun');
+    const details = gearDetails(result, 'sun');
     expect(details.speeds.map((l) => l.text)).toEqual(['carrier = 0.2778 sun']);
     expect(details.slips.map((l) => l.text)).toEqual(['lock: 0.7222', 'free: not fixed by the input speed']);
     expect(details.torques.map((l) => l.text)).toEqual(['brake: 2.6000', 'output: -3.6000']);

@@ -1,25 +1,26 @@
-// The shift table (docs/transmission.md): which clutches are engaged in each mode (gear) of a
+// The shift table (docs/transmission.md): which clutches are engaged in each gear (a row) of a
 // transmission, as the document's optional `shift_table`, and the rows the editor shows from
-// the answer of POST /api/v1/modes. Pure: no React, no store.
+// the answer of POST /api/v1/shift-table. Pure: no React, no store.
 //
 // Every clutch of the drawing is a shift element (a brake is a clutch to a grounded shaft). The
-// table is model-neutral: it does not change the drawing's model until a mode is applied, which
-// sets every clutch's own `engaged` flag.
+// table is model-neutral: it does not change the drawing's model until a gear is applied, which
+// sets every clutch's own `engaged` flag. The document keeps the gears under `shift_table.modes`
+// (the saved format, schema_version 1); the editor calls them gears everywhere else.
 import { modelKey } from './document';
 import type {
   DraftComponent,
   DraftDocument,
-  ModeResult,
-  ModesAnswer,
-  ModeStatus,
-  ModeStep,
+  GearResult,
+  GearStatus,
+  GearStep,
   Quantity,
-  ShiftMode,
+  ShiftGear,
   ShiftTable,
+  ShiftTableAnswer,
 } from './types';
 
-/** The schema's limit of a mode's name. */
-export const MODE_NAME_MAX_LENGTH = 40;
+/** The schema's limit of a gear's name. */
+export const GEAR_NAME_MAX_LENGTH = 40;
 
 export interface ShiftElement {
   id: string;
@@ -55,7 +56,7 @@ interface TableParts {
   input?: string | undefined;
   output?: string | undefined;
   shafts?: string[] | undefined;
-  modes: ShiftMode[];
+  modes: ShiftGear[];
 }
 
 function build(parts: TableParts): ShiftTable {
@@ -96,8 +97,8 @@ export function toggleShaft(table: ShiftTable | undefined, id: string, order: re
   return normalizeTable(build({ input: t.input, output: t.output, shafts: next.length ? next : undefined, modes: t.modes }));
 }
 
-/** The first of "1", "2", … that no mode is called. */
-export function nextModeName(table: ShiftTable | undefined): string {
+/** The first of "1", "2", … that no gear is called. */
+export function nextGearName(table: ShiftTable | undefined): string {
   const names = new Set((table?.modes ?? []).map((m) => m.name));
   let i = 1;
   while (names.has(String(i))) i += 1;
@@ -106,55 +107,57 @@ export function nextModeName(table: ShiftTable | undefined): string {
 
 /** `name`, or "name (2)", "name (3)", … : the first that is not in `taken` (within the length limit). */
 export function uniqueName(name: string, taken: ReadonlySet<string>): string {
-  const base = (name.trim() || 'mode').slice(0, MODE_NAME_MAX_LENGTH);
+  const base = (name.trim() || 'gear').slice(0, GEAR_NAME_MAX_LENGTH);
   if (!taken.has(base)) return base;
   for (let i = 2; ; i += 1) {
     const suffix = ` (${String(i)})`;
-    const candidate = `${base.slice(0, MODE_NAME_MAX_LENGTH - suffix.length)}${suffix}`;
+    const candidate = `${base.slice(0, GEAR_NAME_MAX_LENGTH - suffix.length)}${suffix}`;
     if (!taken.has(candidate)) return candidate;
   }
 }
 
-/** A new mode at the end: nothing engaged unless `engaged` says so. */
-export function addMode(table: ShiftTable | undefined, engaged: readonly string[] = [], name?: string): ShiftTable {
+/** A new gear at the end: nothing engaged unless `engaged` says so. */
+export function addGear(table: ShiftTable | undefined, engaged: readonly string[] = [], name?: string): ShiftTable {
   const t = table ?? { modes: [] };
   const taken = new Set(t.modes.map((m) => m.name));
-  const modeName = name === undefined ? nextModeName(t) : uniqueName(name, taken);
-  return build({ ...t, modes: [...t.modes, { name: modeName, engaged: [...engaged] }] });
+  const gearName = name === undefined ? nextGearName(t) : uniqueName(name, taken);
+  return build({ ...t, modes: [...t.modes, { name: gearName, engaged: [...engaged] }] });
 }
 
-export function removeMode(table: ShiftTable, index: number): ShiftTable | undefined {
+/** The table without its gear at `index` (undefined when nothing is left in it). */
+export function removeGear(table: ShiftTable, index: number): ShiftTable | undefined {
   if (index < 0 || index >= table.modes.length) return table;
   return normalizeTable(build({ ...table, modes: table.modes.filter((_, i) => i !== index) }));
 }
 
-/** Why a mode may not be called `name` (null: it may). */
-export function modeNameProblem(table: ShiftTable, index: number, name: string): string | null {
-  if (name.trim() === '') return 'A mode needs a name.';
-  if (name.length > MODE_NAME_MAX_LENGTH) return `A mode's name has at most ${String(MODE_NAME_MAX_LENGTH)} characters.`;
-  if (table.modes.some((m, i) => i !== index && m.name === name)) return `Another mode is called "${name}".`;
+/** Why a gear may not be called `name` (null: it may). */
+export function gearNameProblem(table: ShiftTable, index: number, name: string): string | null {
+  if (name.trim() === '') return 'A gear needs a name.';
+  if (name.length > GEAR_NAME_MAX_LENGTH) return `A gear's name has at most ${String(GEAR_NAME_MAX_LENGTH)} characters.`;
+  if (table.modes.some((m, i) => i !== index && m.name === name)) return `Another gear is called "${name}".`;
   return null;
 }
 
 export type RenameResult = { ok: true; table: ShiftTable } | { ok: false; message: string };
 
-export function renameMode(table: ShiftTable, index: number, name: string): RenameResult {
-  const mode = table.modes[index];
-  if (!mode) return { ok: false, message: 'There is no such mode.' };
-  const problem = modeNameProblem(table, index, name);
+/** The table with its gear at `index` called `name`, or why it may not be. */
+export function renameGear(table: ShiftTable, index: number, name: string): RenameResult {
+  const gear = table.modes[index];
+  if (!gear) return { ok: false, message: 'There is no such gear.' };
+  const problem = gearNameProblem(table, index, name);
   if (problem) return { ok: false, message: problem };
-  if (mode.name === name) return { ok: true, table };
+  if (gear.name === name) return { ok: true, table };
   return { ok: true, table: build({ ...table, modes: table.modes.map((m, i) => (i === index ? { ...m, name } : m)) }) };
 }
 
 /**
- * The element engaged in the mode, or open again. The engaged ids stay in the order of
+ * The element engaged in the gear, or open again. The engaged ids stay in the order of
  * `order` (the clutches' document order); ids not in it keep their place at the end.
  */
 export function toggleElement(table: ShiftTable, index: number, id: string, order: readonly string[] = []): ShiftTable {
-  const mode = table.modes[index];
-  if (!mode) return table;
-  const set = new Set(mode.engaged);
+  const gear = table.modes[index];
+  if (!gear) return table;
+  const set = new Set(gear.engaged);
   if (set.has(id)) set.delete(id);
   else set.add(id);
   const known = order.filter((k) => set.has(k));
@@ -164,7 +167,7 @@ export function toggleElement(table: ShiftTable, index: number, id: string, orde
 }
 
 /** The components with every clutch engaged exactly when it is in `engaged` (unchanged ones are the same objects). */
-export function applyMode(components: readonly DraftComponent[], engaged: readonly string[]): DraftComponent[] {
+export function withEngagement(components: readonly DraftComponent[], engaged: readonly string[]): DraftComponent[] {
   const set = new Set(engaged);
   return components.map((c) => {
     if (c.type !== 'clutch') return c;
@@ -193,15 +196,15 @@ export function sameEngagement(a: readonly string[], b: readonly string[]): bool
 export function cleanShiftTable(table: ShiftTable | undefined, ids: ReadonlySet<string>): ShiftTable | undefined {
   if (!table) return undefined;
   const dangling = (id: string | undefined) => id !== undefined && !ids.has(id);
-  const modesDangle = table.modes.some((m) => m.engaged.some((id) => !ids.has(id)));
+  const gearsDangle = table.modes.some((m) => m.engaged.some((id) => !ids.has(id)));
   const shaftsDangle = (table.shafts ?? []).some((id) => !ids.has(id));
-  if (!dangling(table.input) && !dangling(table.output) && !modesDangle && !shaftsDangle) return table;
+  if (!dangling(table.input) && !dangling(table.output) && !gearsDangle && !shaftsDangle) return table;
   return normalizeTable(
     build({
       input: dangling(table.input) ? undefined : table.input,
       output: dangling(table.output) ? undefined : table.output,
       shafts: table.shafts?.filter((id) => ids.has(id)),
-      modes: modesDangle ? table.modes.map((m) => ({ ...m, engaged: m.engaged.filter((id) => ids.has(id)) })) : table.modes,
+      modes: gearsDangle ? table.modes.map((m) => ({ ...m, engaged: m.engaged.filter((id) => ids.has(id)) })) : table.modes,
     }),
   );
 }
@@ -225,27 +228,27 @@ export function renameInShiftTable(table: ShiftTable | undefined, oldId: string,
 }
 
 /**
- * Modes of the answer added to the table: those whose engagement is not in it already, each
+ * Gears of the answer added to the table: those whose engagement is not in it already, each
  * under its own name (made unique). The same table when every one is there.
  */
-export function keepModes(
+export function keepGears(
   table: ShiftTable | undefined,
-  modes: readonly { name: string; engaged: readonly string[] }[],
+  gears: readonly { name: string; engaged: readonly string[] }[],
 ): ShiftTable | undefined {
   let t = table;
-  for (const m of modes) {
-    if (t?.modes.some((x) => sameEngagement(x.engaged, m.engaged))) continue;
-    t = addMode(t, m.engaged, m.name);
+  for (const g of gears) {
+    if (t?.modes.some((x) => sameEngagement(x.engaged, g.engaged))) continue;
+    t = addGear(t, g.engaged, g.name);
   }
   return t;
 }
 
 /** Forward gears by falling ratio (1st first), then reverse gears, then the rest in the answer's order. */
-export function gearOrder(modes: readonly ModeResult[]): ModeResult[] {
-  const ratio = (m: ModeResult) => m.ratio?.value ?? null;
-  const forward = modes.filter((m) => m.status === 'gear' && (ratio(m) ?? 0) > 0);
-  const reverse = modes.filter((m) => m.status === 'gear' && (ratio(m) ?? 0) < 0);
-  const rest = modes.filter((m) => !forward.includes(m) && !reverse.includes(m));
+export function gearOrder(gears: readonly GearResult[]): GearResult[] {
+  const ratio = (g: GearResult) => g.ratio?.value ?? null;
+  const forward = gears.filter((g) => g.status === 'gear' && (ratio(g) ?? 0) > 0);
+  const reverse = gears.filter((g) => g.status === 'gear' && (ratio(g) ?? 0) < 0);
+  const rest = gears.filter((g) => !forward.includes(g) && !reverse.includes(g));
   forward.sort((a, b) => (ratio(b) ?? 0) - (ratio(a) ?? 0));
   reverse.sort((a, b) => Math.abs(ratio(b) ?? 0) - Math.abs(ratio(a) ?? 0));
   return [...forward, ...reverse, ...rest];
@@ -254,9 +257,9 @@ export function gearOrder(modes: readonly ModeResult[]): ModeResult[] {
 // ---- what an answer belongs to ---------------------------------------------------------------
 
 /**
- * What an answer of POST /modes depends on besides the table's modes: the model of the drawing
- * without the clutches' own `engaged` flags (every mode sets them), and the table's input,
- * output and shafts. Applying a mode keeps it; any other change of the drawing changes it.
+ * What an answer of POST /shift-table depends on besides the table's gears: the model of the drawing
+ * without the clutches' own `engaged` flags (every gear sets them), and the table's input,
+ * output and shafts. Applying a gear keeps it; any other change of the drawing changes it.
  */
 export function driveKey(doc: DraftDocument): string {
   const stripped: DraftDocument = {
@@ -272,8 +275,8 @@ export function driveKey(doc: DraftDocument): string {
   return JSON.stringify([modelKey(stripped), t?.input ?? null, t?.output ?? null, t?.shafts ?? []]);
 }
 
-/** The table's modes, as a key (names, order and engagements). */
-export function modesKey(doc: DraftDocument): string {
+/** The table's gears, as a key (names, order and engagements). */
+export function gearsKey(doc: DraftDocument): string {
   return JSON.stringify((doc.shift_table?.modes ?? []).map((m) => [m.name, m.engaged]));
 }
 
@@ -307,32 +310,31 @@ export function formatQuantity(q: Quantity | null | undefined, digits = 4): Show
   return NONE;
 }
 
-export const STATUS_TEXT: Record<ModeStatus, string> = {
+export const STATUS_TEXT: Record<GearStatus, string> = {
   gear: 'gear',
   locked: 'locked',
   neutral: 'neutral',
   multi_dof: 'multi-DOF',
 };
 
-export const STATUS_TITLE: Record<ModeStatus, string> = {
+export const STATUS_TITLE: Record<GearStatus, string> = {
   gear: 'One free speed: the output turns at a fixed ratio to the input',
-  locked: 'The input or the output cannot turn (more elements engaged than the mode needs, or the output held)',
+  locked: 'The input or the output cannot turn (more elements engaged than the gear needs, or the output held)',
   neutral: 'The output is free of the input: nothing reacts the torque, so none is passed on',
-  multi_dof:
-    "More than one free speed, balanced by the drawing's other torque inputs (a power-split mode): its speeds relate them",
+  multi_dof: "More than one free speed, balanced by the drawing's other torque inputs (a power split): its speeds relate them",
 };
 
 /** The status in words; a gear with a negative ratio is a reverse gear. */
-export function statusText(result: ModeResult): string {
+export function statusText(result: GearResult): string {
   if (result.status === 'gear' && (result.ratio?.value ?? 0) < 0) return 'gear (reverse)';
   return STATUS_TEXT[result.status];
 }
 
-export interface ModeRow {
+export interface GearRow {
   name: string;
   engaged: string[];
-  /** the answer's mode of the same engagement (undefined: not analyzed) */
-  result: ModeResult | undefined;
+  /** the answer's gear of the same engagement (undefined: not analyzed) */
+  result: GearResult | undefined;
   ratio: Shown;
   /** the step to the next forward gear */
   step: Shown;
@@ -340,7 +342,7 @@ export interface ModeRow {
   status: Shown;
 }
 
-function stepShown(step: ModeStep | undefined): Shown {
+function stepShown(step: GearStep | undefined): Shown {
   if (!step) return NONE;
   const q = formatQuantity(step.step, 2);
   const how = [
@@ -353,16 +355,16 @@ function stepShown(step: ModeStep | undefined): Shown {
   return { text: q.text, title: `${step.from} → ${step.to}: ${how ? `${how}; ` : ''}${single}${q.title ? `; ${q.title}` : ''}` };
 }
 
-/** A row of the table: the mode, and what the answer says of it. */
-export function modeRow(mode: ShiftMode, answer: ModesAnswer | undefined, own = true): ModeRow {
-  const modes = answer?.modes ?? [];
-  // the answer's mode of this name and engagement, else any of the same engagement (same ratio)
-  const named = modes.find((m) => m.name === mode.name && sameEngagement(m.engaged, mode.engaged));
-  const result = named ?? modes.find((m) => sameEngagement(m.engaged, mode.engaged));
-  const step = named && own ? answer?.steps.find((s) => s.from === mode.name) : undefined;
+/** A row of the table: the gear, and what the answer says of it. */
+export function gearRow(gear: ShiftGear, answer: ShiftTableAnswer | undefined, own = true): GearRow {
+  const gears = answer?.gears ?? [];
+  // the answer's gear of this name and engagement, else any of the same engagement (same ratio)
+  const named = gears.find((g) => g.name === gear.name && sameEngagement(g.engaged, gear.engaged));
+  const result = named ?? gears.find((g) => sameEngagement(g.engaged, gear.engaged));
+  const step = named && own ? answer?.steps.find((s) => s.from === gear.name) : undefined;
   return {
-    name: mode.name,
-    engaged: [...mode.engaged],
+    name: gear.name,
+    engaged: [...gear.engaged],
     result,
     ratio: result ? formatQuantity(result.ratio) : NONE,
     step: stepShown(step),
@@ -372,43 +374,43 @@ export function modeRow(mode: ShiftMode, answer: ModesAnswer | undefined, own = 
 }
 
 /** The rows of the document's table. */
-export function tableRows(table: ShiftTable | undefined, answer: ModesAnswer | undefined): ModeRow[] {
-  return (table?.modes ?? []).map((m) => modeRow(m, answer));
+export function tableRows(table: ShiftTable | undefined, answer: ShiftTableAnswer | undefined): GearRow[] {
+  return (table?.modes ?? []).map((g) => gearRow(g, answer));
 }
 
-export interface FoundRow extends ModeRow {
-  /** the name of the table's mode of the same engagement, if it has one */
+export interface FoundRow extends GearRow {
+  /** the name of the table's gear of the same engagement, if it has one */
   inTable: string | undefined;
 }
 
 /**
- * Every combination of an enumerating answer, once each (a table mode and the enumerated one of
+ * Every combination of an enumerating answer, once each (a table gear and the enumerated one of
  * the same engagement are one row), gears first by falling ratio.
  */
-export function foundRows(answer: ModesAnswer, table: ShiftTable | undefined): FoundRow[] {
-  const unique: ModeResult[] = [];
-  for (const m of answer.modes) {
-    if (!unique.some((u) => sameEngagement(u.engaged, m.engaged))) unique.push(m);
+export function foundRows(answer: ShiftTableAnswer, table: ShiftTable | undefined): FoundRow[] {
+  const unique: GearResult[] = [];
+  for (const g of answer.gears) {
+    if (!unique.some((u) => sameEngagement(u.engaged, g.engaged))) unique.push(g);
   }
-  return gearOrder(unique).map((m) => {
-    const row = modeRow({ name: m.name, engaged: m.engaged }, { ...answer, modes: [m] }, false);
-    return { ...row, inTable: table?.modes.find((t) => sameEngagement(t.engaged, m.engaged))?.name };
+  return gearOrder(unique).map((g) => {
+    const row = gearRow({ name: g.name, engaged: g.engaged }, { ...answer, gears: [g] }, false);
+    return { ...row, inTable: table?.modes.find((t) => sameEngagement(t.engaged, g.engaged))?.name };
   });
 }
 
 /** The accessible name of a cell's toggle button (aria-pressed says whether it is engaged): "brake_A engaged in 1". */
-export function cellName(element: string, mode: string): string {
-  return `${element} engaged in ${mode}`;
+export function cellName(element: string, gear: string): string {
+  return `${element} engaged in ${gear}`;
 }
 
-/** One line of a mode's details: what, its value, and the exact value and symbols on hover. */
+/** One line of a gear's details: what, its value, and the exact value and symbols on hover. */
 export interface DetailLine {
   id: string;
   text: string;
   title: string;
 }
 
-export interface ModeDetails {
+export interface GearDetails {
   /** the speed relation: "mg1 = 3.6000 engine − 8.4961 output" (a gear: per unit input speed) */
   speeds: DetailLine[];
   /** open elements: slip speed w_a − w_b per unit input speed */
@@ -424,8 +426,8 @@ function term(coefficient: Shown, name: string, first: boolean): string {
   return `${sign}${magnitude === '1.0000' ? '' : `${magnitude} `}${name}`;
 }
 
-/** What a mode's answer says beyond its ratio, as lines to show: speeds, slips, torques. */
-export function modeDetails(result: ModeResult, input: string): ModeDetails {
+/** What a gear's answer says beyond its ratio, as lines to show: speeds, slips, torques. */
+export function gearDetails(result: GearResult, input: string): GearDetails {
   const speeds: DetailLine[] = [];
   const relation = result.speeds;
   if (relation) {

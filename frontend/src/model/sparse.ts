@@ -4,7 +4,7 @@
 // nonzeros. Pure logic, no React: normalising either form, density, binning for the picture,
 // zoom windows, the entry under a pixel, the list (filter, pages) and the copy texts.
 import { cooText, displayNumber, pyFloat } from './format';
-import type { DenseNumeric, DenseSymbolic, MatrixOut, SparseNumeric, SparseSymbolic } from './types';
+import type { DenseNumeric, MatrixOut, SparseNumeric, SparseSymbolic } from './types';
 
 /** One nonzero entry: row, column (0-based) and its value (null: no value). */
 export interface Nonzero {
@@ -33,11 +33,6 @@ export function isSparseSymbolic(x: MatrixOut['symbolic']): x is SparseSymbolic 
 /** The numeric part as a dense array (null when absent or sparse). */
 export function denseNumeric(m: Pick<MatrixOut, 'numeric'>): DenseNumeric | null {
   return Array.isArray(m.numeric) ? m.numeric : null;
-}
-
-/** The symbolic part as a dense array (null when absent or sparse). */
-export function denseSymbolic(m: Pick<MatrixOut, 'symbolic'>): DenseSymbolic | null {
-  return Array.isArray(m.symbolic) ? m.symbolic : null;
 }
 
 /** Every sympy text of the symbolic part, dense or sparse (zeros of a sparse form are absent). */

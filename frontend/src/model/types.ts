@@ -8,9 +8,13 @@ export type ComponentType = Generated.ComponentType;
 export type Component = Generated.Component;
 export type TopologyDocument = Generated.TopologyDocument;
 export type LayoutEntry = Generated.LayoutEntry;
-/** The document's optional shift table (docs/transmission.md): input, output, modes of engaged clutches. */
+/**
+ * The document's optional shift table (docs/transmission.md): input, output, and its gears (rows of
+ * engaged clutches). The document keeps them under `modes` (the saved format, schema_version 1).
+ */
 export type ShiftTable = Generated.ShiftTable;
-export type ShiftMode = Generated.ModeOfAShiftTable;
+/** A gear of the shift table (an entry of the document's `shift_table.modes`): its name and the clutches engaged. */
+export type ShiftGear = Generated.ModeOfAShiftTable;
 
 /** A parameter: a fixed number, or a symbol with an optional numeric value. */
 export type Parameter = number | { symbol: string; value?: number };
@@ -103,24 +107,27 @@ export type SymbolicForm = Api.ModelResponse['symbolic_form'];
 /** The answer of POST /model; the spec's matrices are a map, the editor knows their names. */
 export type ModelResponse = Omit<Api.ModelResponse, 'matrices'> & { matrices: Partial<Record<MatrixName, MatrixOut>> };
 
-// ---- POST /api/v1/modes (docs/transmission.md): the spec's types, with the editor's diagnostics and models.
+// ---- POST /api/v1/shift-table (docs/transmission.md): the spec's types, with the editor's diagnostics and models.
 
 /** An exact rational (when every teeth count has a value), its float, and its rational function of the teeth symbols. */
 export type Quantity = Api.QuantityOut;
-export type ModeStatus = Api.ModeOut['status'];
-export type ModeSource = Api.ModeOut['source'];
-/** The speeds of the answer's `shafts` (rows) in the free coordinates of a mode (columns). */
-export type ModeSpeeds = Api.SpeedsOut;
-/** One mode of the answer: a combination of engaged shift elements and what it gives. */
-export type ModeResult = Omit<Api.ModeOut, 'warnings' | 'model' | 'model_errors'> & {
+export type GearStatus = Api.GearOut['status'];
+export type GearSource = Api.GearOut['source'];
+/** The speeds of the answer's `shafts` (rows) in the free coordinates of a gear (columns). */
+export type GearSpeeds = Api.SpeedsOut;
+/** One gear of the answer: a combination of engaged shift elements and what it gives. */
+export type GearResult = Omit<Api.GearOut, 'warnings' | 'model' | 'model_errors'> & {
   warnings: Diagnostic[];
   model?: ModelResponse | null;
   model_errors?: Diagnostic[] | null;
 };
 /** A shift from one forward gear to the next. */
-export type ModeStep = Api.StepOut;
-/** The answer of POST /api/v1/modes. */
-export type ModesAnswer = Omit<Api.ModesResponse, 'modes' | 'warnings'> & { modes: ModeResult[]; warnings: Diagnostic[] };
+export type GearStep = Api.StepOut;
+/** The answer of POST /api/v1/shift-table: its gears under `gears`. */
+export type ShiftTableAnswer = Omit<Api.ShiftTableResponse, 'gears' | 'warnings'> & {
+  gears: GearResult[];
+  warnings: Diagnostic[];
+};
 
 // ---- POST /api/v1/analysis (docs/dynamics.md): the request as the editor builds it (its topology a draft).
 
@@ -158,7 +165,7 @@ export interface TimeResponseRequest {
   states?: boolean;
 }
 
-/** One row of a shift's sequence: from `time` on, a mode of the shift table or these engaged clutches. */
+/** One row of a shift's sequence: from `time` on, a gear of the shift table (the API names it `mode`) or these engaged clutches. */
 export type ShiftStep = { time: number; mode: string } | { time: number; engaged: string[] };
 
 export interface ShiftRequest {

@@ -1,39 +1,17 @@
 // The dynamics in the store: POST /analysis of the drawing with the tab's settings, stale answers,
 // cancel, errors, and the selected mode's shape as marks for the canvas's shafts.
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { ApiError } from '../api/client';
 import { defaultShift } from '../model/analysis';
 import { modelKey } from '../model/document';
 import { pendingKey } from '../model/inputs';
 import { example } from '../model/testing';
-import type { AnalysisAnswer, AnalysisRequest, DraftDocument } from '../model/types';
-import { createEditorStore } from './editor';
-import { fakeAnalysisAnswer, fakeApi, memoryStorage } from './testing';
+import type { AnalysisAnswer, AnalysisRequest } from '../model/types';
+import { answerLater, editorSetup, eightSpeed, fakeAnalysisAnswer, fakeApi, fakeTimersInEachTest } from './testing';
 
-function setup(api = fakeApi()) {
-  const store = createEditorStore({ api, storage: memoryStorage(), validateDelayMs: 300 });
-  return { store, api, s: () => store.getState() };
-}
+const setup = (api = fakeApi()) => editorSetup({ api });
 
-function eightSpeed(): DraftDocument {
-  const doc = example('eight_speed_automatic');
-  doc.shift_table = {
-    input: 'input',
-    output: 'output',
-    modes: [
-      { name: '1', engaged: ['brake_A', 'brake_B', 'clutch_C'] },
-      { name: '2', engaged: ['brake_A', 'brake_B', 'clutch_E'] },
-    ],
-  };
-  return doc;
-}
-
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('analysis in the store', () => {
   it('posts the drawing with the settings; the answer belongs to its model and settings', async () => {
@@ -58,14 +36,7 @@ describe('analysis in the store', () => {
     s().loadDocument(example('paper_fig3'));
     await s().runAnalysis();
     const first = s().analysis.answer;
-    api.analysis = vi.fn(
-      (_r: AnalysisRequest, signal?: AbortSignal) =>
-        new Promise<AnalysisAnswer>((_resolve, rej) => {
-          signal?.addEventListener('abort', () => {
-            rej(new ApiError({ kind: 'aborted' }));
-          });
-        }),
-    );
+    api.analysis = vi.fn((_r: AnalysisRequest, signal?: AbortSignal) => answerLater<AnalysisAnswer>(signal));
     const running = s().runAnalysis();
     expect(s().analysis.status).toBe('running');
     expect(s().analysis.startedAt).toBeTypeOf('number');
@@ -78,14 +49,7 @@ describe('analysis in the store', () => {
 
   it('a cancel without a previous answer is idle again', async () => {
     const api = fakeApi({
-      analysis: vi.fn(
-        (_r: AnalysisRequest, signal?: AbortSignal) =>
-          new Promise<AnalysisAnswer>((_resolve, reject) => {
-            signal?.addEventListener('abort', () => {
-              reject(new ApiError({ kind: 'aborted' }));
-            });
-          }),
-      ),
+      analysis: vi.fn((_r: AnalysisRequest, signal?: AbortSignal) => answerLater<AnalysisAnswer>(signal)),
     });
     const { s } = setup(api);
     s().loadDocument(example('paper_fig3'));

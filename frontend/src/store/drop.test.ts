@@ -1,16 +1,11 @@
 // Issue 8, item 6: a component added wired to a shaft (a drop onto it), and a state placed by a
 // drop in the priority list, each one undo step.
 import { describe, expect, it } from 'vitest';
-import { graphToDocument } from '../model/document';
-import { createEditorStore } from './editor';
-import { fakeApi } from './testing';
+import { editorSetup } from './testing';
 
 function setup() {
-  const api = fakeApi();
   let t = 0;
-  const store = createEditorStore({ api, now: () => (t += 5000), validateDelayMs: 300 });
-  const s = () => store.getState();
-  const doc = () => graphToDocument(s().nodes, s().meta);
+  const { s, doc } = editorSetup({ now: () => (t += 5000) });
   const ports = (id: string) => (doc().components.find((c) => c.id === id) as { ports?: unknown } | undefined)?.ports;
   s().addComponent('rigid_shaft', { at: { x: 0, y: 0 } }); // shaft1
   s().addComponent('flexible_shaft', { at: { x: 300, y: 0 } }); // flex1

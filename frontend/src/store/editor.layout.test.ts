@@ -5,8 +5,8 @@ import { describe, expect, it } from 'vitest';
 import type { Positions } from '../model/layout';
 import { example } from '../model/testing';
 import type { DraftDocument } from '../model/types';
-import { AUTOSAVE_KEY, createEditorStore } from './editor';
-import { fakeApi, memoryStorage } from './testing';
+import { AUTOSAVE_KEY } from './editor';
+import { editorSetup, memoryStorage } from './testing';
 
 
 
@@ -30,8 +30,7 @@ function controlledLayout() {
 
 function setup(storage = memoryStorage()) {
   const { layout, calls } = controlledLayout();
-  const store = createEditorStore({ api: fakeApi(), storage, validateDelayMs: 1, layout });
-  return { store, storage, calls, s: () => store.getState() };
+  return { ...editorSetup({ storage, validateDelayMs: 1, layout }), calls };
 }
 
 function layoutLess(name: string): DraftDocument {

@@ -1,25 +1,14 @@
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { ApiError, type Api } from '../api/client';
 import { graphToDocument } from '../model/document';
 import { example, exampleText } from '../model/testing';
 import type { ModelResponse, ValidateResponse } from '../model/types';
-import { AUTOSAVE_KEY, createEditorStore, explainFailure, TOO_MUCH_SYMBOLIC } from './editor';
-import { fakeApi, memoryStorage } from './testing';
+import { AUTOSAVE_KEY, explainFailure, TOO_MUCH_SYMBOLIC } from './editor';
+import { answerLater, editorSetup, fakeApi, memoryStorage, fakeTimersInEachTest } from './testing';
 
+const setup = (api = fakeApi(), storage = memoryStorage()) => editorSetup({ api, storage });
 
-
-function setup(api = fakeApi(), storage = memoryStorage()) {
-  const store = createEditorStore({ api, storage, validateDelayMs: 300 });
-  const doc = () => graphToDocument(store.getState().nodes, store.getState().meta);
-  return { store, api, storage, doc, s: () => store.getState() };
-}
-
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('editor store', () => {
   it('builds a drivetrain: add, connect, edit, delete, undo, redo', () => {
@@ -249,15 +238,13 @@ describe('editor store', () => {
         }),
     );
     const model = vi.fn(() => Promise.resolve({ coordinates: ['w1'], matrices: {} } as unknown as ModelResponse));
-    const store = createEditorStore({
+    const { s } = editorSetup({
       api: fakeApi({ model, modelFile: modelFile as unknown as Api['modelFile'] }),
-      storage: memoryStorage(),
       now: () => 1000,
       saveFile: (blob, name) => {
         void blob.text().then((t) => saved.push([name, t]));
       },
     });
-    const s = () => store.getState();
     s().loadDocument(example('paper_fig3'));
     await s().downloadExpanded(); // nothing computed yet: nothing to download
     expect(modelFile).not.toHaveBeenCalled();
@@ -299,12 +286,7 @@ describe('editor store', () => {
   });
 
   it('cancels a running computation', async () => {
-    const model = vi.fn(
-      (_doc: unknown, _o: unknown, signal?: AbortSignal) =>
-        new Promise<ModelResponse>((_resolve, reject) => {
-          signal?.addEventListener('abort', () => reject(new ApiError({ kind: 'aborted' })));
-        }),
-    );
+    const model = vi.fn((_doc: unknown, _o: unknown, signal?: AbortSignal) => answerLater<ModelResponse>(signal));
     const { s } = setup(fakeApi({ model: model as unknown as Api['model'] }));
     s().loadDocument(example('paper_fig3'));
     const running = s().runCompute();

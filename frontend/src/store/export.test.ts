@@ -1,23 +1,14 @@
 // The Export menu's action: POST /export of the present drawing, saved under the service's file
 // name, with progress and failures in the message bar; refused while the drawing has problems.
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { ApiError, type Api, type ServedFile } from '../api/client';
 import { pendingKey } from '../model/inputs';
 import type { ValidateResponse } from '../model/types';
-import { createEditorStore } from './editor';
-import { fakeApi, memoryStorage } from './testing';
+import { editorSetup, fakeApi, fakeTimersInEachTest } from './testing';
 
-function setup(api: Api = fakeApi()) {
-  const files: { name: string; blob: Blob }[] = [];
-  const store = createEditorStore({
-    api,
-    storage: memoryStorage(),
-    validateDelayMs: 0,
-    saveFile: (blob, name) => files.push({ name, blob }),
-  });
-  return { s: () => store.getState(), files, api };
-}
+const setup = (api: Api = fakeApi()) => editorSetup({ api, validateDelayMs: 0 });
 
+/** The paper example loaded and validated. */
 async function paper(api?: Api) {
   const t = setup(api);
   await t.s().loadPreset('paper_fig3');
@@ -34,12 +25,7 @@ const missingValues: ValidateResponse = {
   ],
 };
 
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('exportModel', () => {
   it('posts the present document and saves the file under the service\'s name', async () => {

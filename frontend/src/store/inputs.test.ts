@@ -1,19 +1,15 @@
 // The store's pending inputs (values the inspector did not accept), Compute's refusal, stale
 // errors and "Make all parameters symbolic".
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { ApiError } from '../api/client';
 import { pendingKey, type PendingInput } from '../model/inputs';
 import { modelKey } from '../model/document';
 import { parameterSummary } from '../model/symbolic';
 import { example } from '../model/testing';
-import { createEditorStore } from './editor';
-import { fakeApi } from './testing';
+import { editorSetup, fakeApi, fakeTimersInEachTest } from './testing';
 
 
-function setup(api = fakeApi()) {
-  const store = createEditorStore({ api, validateDelayMs: 300 });
-  return { store, api, s: () => store.getState() };
-}
+const setup = (api = fakeApi()) => editorSetup({ api });
 
 const key = pendingKey('w1', 'inertia', 'value');
 const abc: PendingInput = {
@@ -25,12 +21,7 @@ const abc: PendingInput = {
   message: 'Enter a number, e.g. 0.25 or 1e-3.',
 };
 
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('pending inputs', () => {
   it('are problems on their component, and Compute refuses until they are fixed', async () => {

@@ -1,29 +1,16 @@
 // Unsaved work and the autosave: New, presets and Open ask before replacing changes not saved
 // to a file; an autosave that cannot be read is kept aside, reported and offered for download.
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { example, exampleText } from '../model/testing';
-import { AUTOSAVE_KEY, createEditorStore, SAVED_KEY, UNREADABLE_PREFIX, type StorageLike } from './editor';
-import { fakeApi, memoryStorage } from './testing';
+import { AUTOSAVE_KEY, SAVED_KEY, UNREADABLE_PREFIX, type StorageLike } from './editor';
+import { editorSetup, fakeApi, memoryStorage, fakeTimersInEachTest } from './testing';
 
 
 
-function setup(storage: StorageLike = memoryStorage(), api = fakeApi()) {
-  const files: { name: string; text: Promise<string> }[] = [];
-  const store = createEditorStore({
-    api,
-    storage,
-    now: () => Date.UTC(2026, 11, 16, 7, 0, 0),
-    saveFile: (blob, name) => files.push({ name, text: blob.text() }),
-  });
-  return { s: () => store.getState(), files, api };
-}
+const setup = (storage: StorageLike = memoryStorage(), api = fakeApi()) =>
+  editorSetup({ storage, api, now: () => Date.UTC(2026, 11, 16, 7, 0, 0) });
 
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('unsaved work', () => {
   it('an empty or just loaded drawing replaces without asking', async () => {

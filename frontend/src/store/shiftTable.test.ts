@@ -1,41 +1,18 @@
 // The shift table in the store: editing it (one undo step each, unsaved but model-neutral),
-// its analysis (POST /modes) and stale answers, applying a mode, deletes and renames.
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+// its analysis (POST /shift-table) and stale answers, applying a gear, deletes and renames.
+import { describe, expect, it, vi } from 'vitest';
 import { ApiError, type Api } from '../api/client';
-import { graphToDocument } from '../model/document';
 import { drawingEngagement, validationKey } from '../model/shiftTable';
 import { example } from '../model/testing';
 import type { DraftDocument, ModelResponse } from '../model/types';
-import { AUTOSAVE_KEY, createEditorStore } from './editor';
-import { fakeApi, fakeModesAnswer, memoryStorage } from './testing';
+import { AUTOSAVE_KEY } from './editor';
+import { answerLater, editorSetup, eightSpeed, fakeApi, fakeShiftTableAnswer, fakeTimersInEachTest } from './testing';
 
-function setup(api = fakeApi(), storage = memoryStorage()) {
-  const store = createEditorStore({ api, storage, validateDelayMs: 300 });
-  const doc = () => graphToDocument(store.getState().nodes, store.getState().meta);
-  return { store, api, storage, doc, s: () => store.getState() };
-}
-
-function eightSpeed(): DraftDocument {
-  const doc = example('eight_speed_automatic');
-  doc.shift_table = {
-    input: 'input',
-    output: 'output',
-    modes: [
-      { name: '1', engaged: ['brake_A', 'brake_B', 'clutch_C'] },
-      { name: '2', engaged: ['brake_A', 'brake_B', 'clutch_E'] },
-    ],
-  };
-  return doc;
-}
+const setup = (api = fakeApi()) => editorSetup({ api });
 
 const done = { coordinates: ['input'], matrices: {}, dof: 1 } as unknown as ModelResponse;
 
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+fakeTimersInEachTest();
 
 describe('shift table in the store', () => {
   it('edits are undo steps, autosaved, unsaved, and leave the computed model fresh', async () => {
@@ -46,12 +23,12 @@ describe('shift table in the store', () => {
     const resultKey = s().compute.resultKey;
     expect(s().hasUnsavedChanges()).toBe(false);
 
-    expect(s().addShiftMode()).toBe('3');
+    expect(s().addGear()).toBe('3');
     s().toggleShiftElement(2, 'clutch_D');
     s().toggleShiftElement(2, 'brake_A');
     expect(doc().shift_table?.modes[2]).toEqual({ name: '3', engaged: ['brake_A', 'clutch_D'] });
-    expect(s().renameShiftMode(2, '1')).toBe('Another mode is called "1".');
-    expect(s().renameShiftMode(2, 'R')).toBeNull();
+    expect(s().renameGear(2, '1')).toBe('Another gear is called "1".');
+    expect(s().renameGear(2, 'R')).toBeNull();
     s().setShiftEnds({ output: 'carrier3' });
     expect(doc().shift_table?.output).toBe('carrier3');
     expect(s().hasUnsavedChanges()).toBe(true);
@@ -68,8 +45,8 @@ describe('shift table in the store', () => {
     s().undo();
     s().undo();
     expect(doc().shift_table?.modes).toHaveLength(2);
-    s().removeShiftMode(0);
-    s().removeShiftMode(0);
+    s().removeGear(0);
+    s().removeGear(0);
     // nothing left but the ends
     expect(doc().shift_table).toEqual({ input: 'input', output: 'output', modes: [] });
     s().setShiftEnds({ input: undefined, output: undefined });
@@ -81,9 +58,9 @@ describe('shift table in the store', () => {
     const { s, doc } = setup();
     s().loadDocument(eightSpeed());
     const steps = s().history.past.length;
-    expect(s().renameShiftMode(0, 'F')).toBeNull();
-    expect(s().renameShiftMode(0, 'Fi')).toBeNull();
-    expect(s().renameShiftMode(0, 'Fir')).toBeNull();
+    expect(s().renameGear(0, 'F')).toBeNull();
+    expect(s().renameGear(0, 'Fi')).toBeNull();
+    expect(s().renameGear(0, 'Fir')).toBeNull();
     expect(s().history.past.length).toBe(steps + 1);
     expect(doc().shift_table?.modes[0]?.name).toBe('Fir');
     s().undo();
@@ -101,13 +78,13 @@ describe('shift table in the store', () => {
     expect(vi.mocked(api.validate).mock.calls[1]?.[0].shift_table?.modes[0]?.engaged).toContain('clutch_D');
   });
 
-  it('applies a mode: every clutch set in one undo step, then computes', async () => {
+  it('applies a gear: every clutch set in one undo step, then computes', async () => {
     const api = fakeApi({ model: vi.fn(() => Promise.resolve(done)) });
     const { s, doc } = setup(api);
     s().loadDocument(eightSpeed());
     expect(drawingEngagement(doc().components)).toEqual(['brake_A', 'brake_B', 'clutch_C']);
     const steps = s().history.past.length;
-    await s().applyShiftMode({ name: '2', engaged: ['brake_A', 'brake_B', 'clutch_E'] });
+    await s().applyGear({ name: '2', engaged: ['brake_A', 'brake_B', 'clutch_E'] });
     expect(drawingEngagement(doc().components)).toEqual(['brake_A', 'brake_B', 'clutch_E']);
     expect(s().history.past.length).toBe(steps + 1);
     expect(api.model).toHaveBeenCalledTimes(1);
@@ -117,33 +94,33 @@ describe('shift table in the store', () => {
     expect(drawingEngagement(doc().components)).toEqual(['brake_A', 'brake_B', 'clutch_C']);
   });
 
-  it('analyzes the table, finds every mode, keeps found modes', async () => {
+  it('analyzes the table, finds every gear, keeps found gears', async () => {
     const { s, api } = setup();
     s().loadDocument(eightSpeed());
-    await s().analyzeModes(false);
-    const call = vi.mocked(api.modes).mock.calls[0];
+    await s().analyzeShiftTable(false);
+    const call = vi.mocked(api.shiftTable).mock.calls[0];
     expect(call?.[0].shift_table?.modes).toHaveLength(2);
     expect(call?.[1]).toEqual({ input: 'input', output: 'output', enumerate: false });
-    expect(s().modes.status).toBe('done');
-    expect(s().modes.answer?.modes).toHaveLength(2);
-    expect(s().modes.found).toBeUndefined();
+    expect(s().shiftTableAnalysis.status).toBe('done');
+    expect(s().shiftTableAnalysis.answer?.gears).toHaveLength(2);
+    expect(s().shiftTableAnalysis.found).toBeUndefined();
 
-    await s().analyzeModes(true);
-    expect(s().modes.found?.modes.length).toBe(2 + 32);
+    await s().analyzeShiftTable(true);
+    expect(s().shiftTableAnalysis.found?.gears.length).toBe(2 + 32);
     // Analyze again keeps what was found
-    await s().analyzeModes(false);
-    expect(s().modes.found).toBeDefined();
+    await s().analyzeShiftTable(false);
+    expect(s().shiftTableAnalysis.found).toBeDefined();
 
-    // keeping found modes: the new engagements only, one undo step
-    const found = s().modes.found?.modes ?? [];
+    // keeping found gears: the new engagements only, one undo step
+    const found = s().shiftTableAnalysis.found?.gears ?? [];
     const steps = s().history.past.length;
-    s().keepShiftModes(found.filter((m) => m.source === 'enumerated').slice(0, 3));
+    s().keepGears(found.filter((g) => g.source === 'enumerated').slice(0, 3));
     expect(s().history.past.length).toBe(steps + 1);
     expect(s().history.present.shift_table?.modes.map((m) => m.name)).toEqual(['1', '2', 'none', 'brake_A', 'brake_B']);
   });
 
   it('shows a failure of the analysis with its diagnostics, and a cancel keeps the previous answer', async () => {
-    const failing = vi.fn<Api['modes']>(() =>
+    const failing = vi.fn<Api['shiftTable']>(() =>
       Promise.reject(
         new ApiError({
           kind: 'http',
@@ -156,32 +133,28 @@ describe('shift table in the store', () => {
         }),
       ),
     );
-    const { s } = setup(fakeApi({ modes: failing }));
+    const { s } = setup(fakeApi({ shiftTable: failing }));
     s().loadDocument(eightSpeed());
-    await s().analyzeModes(false);
-    expect(s().modes.status).toBe('error');
-    expect(s().modes.error?.title).toBe('The drivetrain cannot be computed yet');
-    expect(s().modes.error?.diagnostics?.[0]?.path).toBe('/shift_table/output');
+    await s().analyzeShiftTable(false);
+    expect(s().shiftTableAnalysis.status).toBe('error');
+    expect(s().shiftTableAnalysis.error?.title).toBe('The drivetrain cannot be computed yet');
+    expect(s().shiftTableAnalysis.error?.diagnostics?.[0]?.path).toBe('/shift_table/output');
 
-    let release: (v: ReturnType<typeof fakeModesAnswer>) => void = () => undefined;
-    const slow = vi.fn<Api['modes']>(
-      (_doc, _options, signal) =>
-        new Promise((resolve, reject) => {
-          release = resolve;
-          signal?.addEventListener('abort', () => {
-            reject(new ApiError({ kind: 'aborted' }));
-          });
-        }),
+    let release: (v: ReturnType<typeof fakeShiftTableAnswer>) => void = () => undefined;
+    const slow = vi.fn<Api['shiftTable']>((_doc, _options, signal) =>
+      answerLater(signal, (answer) => {
+        release = answer;
+      }),
     );
-    const second = setup(fakeApi({ modes: slow }));
+    const second = setup(fakeApi({ shiftTable: slow }));
     second.s().loadDocument(eightSpeed());
-    const running = second.s().analyzeModes(true);
-    expect(second.s().modes.status).toBe('running');
-    second.s().cancelModes();
+    const running = second.s().analyzeShiftTable(true);
+    expect(second.s().shiftTableAnalysis.status).toBe('running');
+    second.s().cancelShiftTable();
     await running;
-    expect(second.s().modes.status).toBe('idle');
-    expect(second.s().modes.notice).toBe('Analysis cancelled.');
-    release(fakeModesAnswer(eightSpeed()));
+    expect(second.s().shiftTableAnalysis.status).toBe('idle');
+    expect(second.s().shiftTableAnalysis.notice).toBe('Analysis cancelled.');
+    release(fakeShiftTableAnswer(eightSpeed()));
   });
 
   it('deleting a clutch or a shaft leaves no dangling id in the table; renames follow', () => {
@@ -205,10 +178,10 @@ describe('shift table in the store', () => {
   it('a loaded document drops the previous analysis', async () => {
     const { s } = setup();
     s().loadDocument(eightSpeed());
-    await s().analyzeModes(true);
-    expect(s().modes.found).toBeDefined();
+    await s().analyzeShiftTable(true);
+    expect(s().shiftTableAnalysis.found).toBeDefined();
     s().loadDocument(example('paper_fig3'));
-    expect(s().modes).toEqual({ status: 'idle' });
+    expect(s().shiftTableAnalysis).toEqual({ status: 'idle' });
   });
 });
 

@@ -1,18 +1,87 @@
-// Test helpers of the store tests (used by *.test.ts only): an API that answers at once, and
-// storage in memory.
-import { vi } from 'vitest';
-import type { Api, ServedFile } from '../api/client';
+// Test helpers of the store tests (used by *.test.ts only): a store with an API that answers at
+// once and storage in memory, the documents the tests share, requests that wait for their
+// abort, and fake answers of the service.
+import { afterEach, beforeEach, vi } from 'vitest';
+import { ApiError, type Api, type ServedFile } from '../api/client';
+import { graphToDocument } from '../model/document';
 import { example } from '../model/testing';
 import type {
   AnalysisAnswer,
   AnalysisRequest,
   DraftDocument,
-  ModeResult,
-  ModesAnswer,
+  GearResult,
   ModelResponse,
+  ShiftTableAnswer,
   ValidateResponse,
 } from '../model/types';
-import type { StorageLike } from './editor';
+import { createEditorStore, type EditorDeps, type StorageLike } from './editor';
+
+/** A file the store saved (its download), with its text read at once. */
+export interface SavedFile {
+  name: string;
+  blob: Blob;
+  text: Promise<string>;
+}
+
+/**
+ * A store of the editor for a test: `fakeApi()`, storage in memory and validation 300 ms after
+ * the last change unless `deps` say otherwise; the files it saves are kept in `files`.
+ * `s()` is the present state, `doc()` the document of the present graph.
+ */
+export function editorSetup<S extends StorageLike = MemoryStorage>(
+  deps: Partial<Omit<EditorDeps, 'storage'>> & { storage?: S } = {},
+) {
+  const files: SavedFile[] = [];
+  const api = deps.api ?? fakeApi();
+  const storage = deps.storage ?? (memoryStorage() as StorageLike as S);
+  const store = createEditorStore({
+    validateDelayMs: 300,
+    saveFile: (blob, name) => files.push({ name, blob, text: blob.text() }),
+    ...deps,
+    api,
+    storage,
+  });
+  const s = () => store.getState();
+  const doc = () => graphToDocument(s().nodes, s().meta);
+  return { store, api, storage, files, s, doc };
+}
+
+/** Run every test of the file with fake timers (validation waits on a timer). */
+export function fakeTimersInEachTest(): void {
+  beforeEach(() => {
+    vi.useFakeTimers();
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+  });
+}
+
+/** The eight-speed automatic with a shift table of two modes (1 and 2) from input to output. */
+export function eightSpeed(): DraftDocument {
+  const doc = example('eight_speed_automatic');
+  doc.shift_table = {
+    input: 'input',
+    output: 'output',
+    modes: [
+      { name: '1', engaged: ['brake_A', 'brake_B', 'clutch_C'] },
+      { name: '2', engaged: ['brake_A', 'brake_B', 'clutch_E'] },
+    ],
+  };
+  return doc;
+}
+
+/**
+ * The answer of a request that does not come by itself: it rejects as aborted when `signal`
+ * aborts (as the API client does); `hold` receives the function that answers it.
+ */
+export function answerLater<T>(signal: AbortSignal | undefined, hold?: (answer: (value: T) => void) => void): Promise<T> {
+  return new Promise<T>((resolve, reject) => {
+    hold?.(resolve);
+    signal?.addEventListener('abort', () => {
+      reject(new ApiError({ kind: 'aborted' }));
+    });
+  });
+}
 
 /** An API whose every call succeeds at once: one preset (the paper example), no problems. */
 export function fakeApi(overrides: Partial<Api> = {}): Api {
@@ -23,7 +92,9 @@ export function fakeApi(overrides: Partial<Api> = {}): Api {
     validate: vi.fn(() => Promise.resolve(ok)),
     model: vi.fn(() => Promise.resolve({ coordinates: [], matrices: {} } as unknown as ModelResponse)),
     modelFile: vi.fn(() => Promise.resolve(new Blob(['{}'], { type: 'application/json' }))),
-    modes: vi.fn((doc: DraftDocument, options: { enumerate?: boolean }) => Promise.resolve(fakeModesAnswer(doc, options))),
+    shiftTable: vi.fn((doc: DraftDocument, options: { enumerate?: boolean }) =>
+      Promise.resolve(fakeShiftTableAnswer(doc, options)),
+    ),
     analysis: vi.fn((request: AnalysisRequest) => Promise.resolve(fakeAnalysisAnswer(request))),
     exportFile: vi.fn((_doc: DraftDocument, format: string) => Promise.resolve(fakeExport(format))),
     ...overrides,
@@ -38,8 +109,11 @@ export function fakeExport(format: string): ServedFile {
   };
 }
 
+/** Storage in memory: `data` shows what was stored. */
+export type MemoryStorage = StorageLike & { data: Record<string, string> };
+
 /** localStorage in memory; `data` shows what was stored. */
-export function memoryStorage(initial: Record<string, string> = {}): StorageLike & { data: Record<string, string> } {
+export function memoryStorage(initial: Record<string, string> = {}): MemoryStorage {
   const data = { ...initial };
   return {
     data,
@@ -50,8 +124,8 @@ export function memoryStorage(initial: Record<string, string> = {}): StorageLike
   };
 }
 
-/** One mode of a fake answer: a gear of ratio `ratio` (null: neutral). */
-export function fakeMode(name: string, engaged: string[], ratio: number | null, source: ModeResult['source'] = 'table'): ModeResult {
+/** One gear of a fake answer: status gear with ratio `ratio` (null: neutral). */
+export function fakeGear(name: string, engaged: string[], ratio: number | null, source: GearResult['source'] = 'table'): GearResult {
   return {
     name,
     engaged,
@@ -69,18 +143,18 @@ export function fakeMode(name: string, engaged: string[], ratio: number | null, 
 }
 
 /**
- * A fake answer of POST /modes: the table's modes, the n-th a gear of ratio 4 / n, steps
+ * A fake answer of POST /shift-table: the table's gears, the n-th of ratio 4 / n, steps
  * between them; with enumerate, every combination of the clutches too (neutral unless in the table).
  */
-export function fakeModesAnswer(doc: DraftDocument, options: { enumerate?: boolean } = {}): ModesAnswer {
+export function fakeShiftTableAnswer(doc: DraftDocument, options: { enumerate?: boolean } = {}): ShiftTableAnswer {
   const table = doc.shift_table ?? { modes: [] };
   const clutches = doc.components.filter((c) => c.type === 'clutch').map((c) => c.id);
-  const modes = table.modes.map((m, i) => fakeMode(m.name, m.engaged, 4 / (i + 1)));
+  const gears = table.modes.map((g, i) => fakeGear(g.name, g.engaged, 4 / (i + 1)));
   if (options.enumerate) {
     for (let bits = 0; bits < 2 ** clutches.length; bits += 1) {
       const engaged = clutches.filter((_, i) => (bits >> i) & 1);
-      const known = modes.find((m) => m.engaged.length === engaged.length && m.engaged.every((e) => engaged.includes(e)));
-      modes.push(known ? { ...known, source: 'enumerated' } : fakeMode(engaged.join('+') || 'none', engaged, null, 'enumerated'));
+      const known = gears.find((g) => g.engaged.length === engaged.length && g.engaged.every((e) => engaged.includes(e)));
+      gears.push(known ? { ...known, source: 'enumerated' } : fakeGear(engaged.join('+') || 'none', engaged, null, 'enumerated'));
     }
   }
   const steps = table.modes.slice(1).map((m, i) => ({
@@ -96,7 +170,7 @@ export function fakeModesAnswer(doc: DraftDocument, options: { enumerate?: boole
     output: table.output ?? 'output',
     shift_elements: clutches,
     shafts: [table.input ?? 'input', table.output ?? 'output'],
-    modes,
+    gears,
     steps,
     spread: null,
     warnings: [],

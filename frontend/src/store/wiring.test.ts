@@ -1,16 +1,11 @@
 // Wiring without a mouse: the inspector's port choice and the keyboard connection on a port handle.
 import { describe, expect, it } from 'vitest';
-import { graphToDocument } from '../model/document';
-import { createEditorStore } from './editor';
-import { fakeApi } from './testing';
+import { editorSetup } from './testing';
 
 function setup() {
-  const api = fakeApi();
   let t = 0;
-  const store = createEditorStore({ api, now: () => (t += 5000), validateDelayMs: 300 });
-  const s = () => store.getState();
-  const ports = (id: string) =>
-    (graphToDocument(s().nodes, s().meta).components.find((c) => c.id === id) as { ports?: unknown } | undefined)?.ports;
+  const { s, doc } = editorSetup({ now: () => (t += 5000) });
+  const ports = (id: string) => (doc().components.find((c) => c.id === id) as { ports?: unknown } | undefined)?.ports;
   s().addComponent('rigid_shaft', { at: { x: 300, y: 0 } }); // shaft1
   s().addComponent('rigid_shaft', { at: { x: -300, y: 0 } }); // shaft2
   s().addComponent('rigid_shaft', { at: { x: 0, y: 200 } }); // shaft3

@@ -1,0 +1,161 @@
+"""The request adapter of ``POST /api/v1/analysis``: option dicts in, the JSON-ready answer out (docs/dynamics.md).
+
+The library (:mod:`gearspace.analysis`) takes a model and gives values; this module reads the request's parts,
+calls it and shapes the answer. It was ``gearspace.analysis.analyze(document, **options)`` before issue 17;
+``analyze_request(document, options)`` gives the same answer and raises the same errors.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from gearspace.analysis import (
+    AnalysisError,
+    FrequencyResponse,
+    LinearModel,
+    Signal,
+    TimeResponse,
+    frequency_response,
+    linear_model,
+    mode_warnings,
+    simulate_shift,
+    time_grid_warnings,
+    time_response,
+)
+from gearspace.core import Diagnostic, build_model, load
+from gearspace.core.model import Source
+
+PARTS = ("modes", "frequency_response", "time_response", "shift")
+# The request's defaults where they differ from the library's (docs/dynamics.md).
+FREQUENCY_POINTS = 500
+TIME_POINTS = 1000
+SHIFT_POINTS = 1500
+
+
+def analyze_request(document: Source, options: Mapping[str, Any]) -> dict[str, Any]:
+    """Everything a request asks for, as the JSON-ready answer of ``POST /api/v1/analysis`` (docs/dynamics.md).
+
+    Parameters
+    ----------
+    document : dict, str, os.PathLike or Topology
+        The drivetrain; its model must have a value for every symbol.
+    options : mapping
+        The request without its topology, each part optional:
+
+        - ``modes`` (bool, default True): the modes in the answer (always computed: the grids come from them).
+        - ``frequency_response``: ``{"pairs": [{"input", "output"}], "points", "f_min_hz", "f_max_hz"}``.
+        - ``time_response``: ``{"kind": "step" | "impulse" | "simulation", "input", "inputs": {id: signal},
+          "t_end", "points", "initial_state": {state id: value}, "states": bool}``.
+        - ``shift``: ``{"sequence": [{"time", "mode" | "engaged"}], "inputs", "t_end", "points", "initial_state"}``.
+
+        A part that is absent or None is not computed.
+
+    Returns
+    -------
+    dict
+        ``states``, ``coordinates``, ``inputs``, ``outputs``, ``modes``, ``frequency_response``,
+        ``time_response``, ``shift`` (None where not asked for) and ``warnings``.
+
+    Raises
+    ------
+    TopologyError
+        The document has no model.
+    AnalysisError
+        The request cannot be answered (an unknown part, input or mode, a limit passed, no numbers).
+
+    Examples
+    --------
+    >>> import gearspace
+    >>> from gearspace.api.analysis_request import analyze_request
+    >>> answer = analyze_request(gearspace.example("paper_fig3"), {"frequency_response": {"points": 200}})
+    >>> [(m["kind"], round(m["frequency_hz"], 2), m["dominant"]) for m in answer["modes"]][-1]
+    ('oscillating', 8.04, ['w1', 'fs'])
+    >>> len(answer["frequency_response"]["pairs"]), answer["time_response"]
+    (9, None)
+    """
+    unknown = [str(k) for k in options if k not in PARTS]
+    if unknown:
+        raise AnalysisError(
+            f"An analysis request has no part {', '.join(map(repr, unknown))} (parts: {', '.join(PARTS)})."
+        )
+    model = build_model(load(document), symbolic=False)
+    linear = linear_model(model)
+    frequency_part = _part(options, "frequency_response")
+    time_part = _part(options, "time_response")
+    shift_part = _part(options, "shift")
+    warnings: list[Diagnostic] = mode_warnings(linear)
+    out: dict[str, Any] = {
+        "states": [{"id": s.id, "kind": s.kind, "label": s.label} for s in model.states],
+        "coordinates": list(model.coordinates),
+        "inputs": [{"id": u.id, "kind": u.kind, "label": u.label} for u in model.inputs],
+        "outputs": [{"id": y.id, "kind": y.kind, "target": y.target, "label": y.label} for y in model.outputs],
+        "modes": [m.to_dict() for m in linear.modes()] if options.get("modes", True) else None,
+        "frequency_response": None,
+        "time_response": None,
+        "shift": None,
+    }
+    if frequency_part is not None:
+        out["frequency_response"] = _frequency_response(linear, frequency_part).to_dict()
+    if time_part is not None:
+        response = _time_response(linear, time_part)
+        warnings += time_grid_warnings(linear, response.t, "the time response")
+        out["time_response"] = response.to_dict()
+    if shift_part is not None:
+        t_end = shift_part.get("t_end")
+        simulation = simulate_shift(
+            linear,
+            list(shift_part.get("sequence") or []),
+            float(t_end) if t_end is not None else None,
+            inputs=_signals(shift_part.get("inputs")),
+            points=int(shift_part.get("points") or SHIFT_POINTS),
+            initial_state=shift_part.get("initial_state"),
+        )
+        warnings += time_grid_warnings(linear, simulation.t, "the shift")
+        out["shift"] = simulation.to_dict()
+    out["warnings"] = [d.to_dict() for d in [*model.warnings, *warnings]]
+    return out
+
+
+def _part(options: Mapping[str, Any], name: str) -> Mapping[str, Any] | None:
+    part = options.get(name)
+    if part is not None and not isinstance(part, Mapping):
+        raise AnalysisError(f"The {name} of an analysis request is an object, not {type(part).__name__}.")
+    return part
+
+
+def _frequency_response(linear: LinearModel, part: Mapping[str, Any]) -> FrequencyResponse:
+    pairs = part.get("pairs")
+    chosen = None
+    if pairs is not None:
+        if not isinstance(pairs, list):
+            raise AnalysisError("frequency_response.pairs is a list of {input, output}.")
+        chosen = [(str(p.get("input")), str(p.get("output"))) for p in pairs]
+    return frequency_response(
+        linear,
+        chosen,
+        points=int(part.get("points") or FREQUENCY_POINTS),
+        f_min=part.get("f_min_hz"),
+        f_max=part.get("f_max_hz"),
+    )
+
+
+def _time_response(linear: LinearModel, part: Mapping[str, Any]) -> TimeResponse:
+    return time_response(
+        linear,
+        part.get("kind", "step"),
+        input=part.get("input"),
+        inputs=_signals(part.get("inputs")),
+        t_end=part.get("t_end"),
+        points=int(part.get("points") or TIME_POINTS),
+        initial_state=part.get("initial_state"),
+        states=bool(part.get("states", False)),
+    )
+
+
+def _signals(raw: Any) -> dict[str, Signal]:
+    if raw is None:
+        return {}
+    if not isinstance(raw, Mapping):
+        raise AnalysisError("The inputs are an object: input id -> signal.")
+    return {str(k): Signal.from_dict(v if isinstance(v, Mapping) else {}, str(k)) for k, v in raw.items()}
