@@ -25,10 +25,13 @@ is a report); 1 when the editor is not built or the service does not start.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
+import signal
 import sys
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -41,7 +44,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import pytest
 from playwright.sync_api import Browser, FilePayload, ViewportSize, sync_playwright
-from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
+from playwright.sync_api import Error as PlaywrightError
 from tests.cases import chain
 from tests.e2e.conftest import CHROMIUM_ARGS, EDITOR, chromium_path
 from tests.live import running_server
@@ -81,7 +84,7 @@ class Row:
     open: float | None  # s
     layout: float | None  # s
     draw: float | None  # s
-    total: float | None  # s; None: not finished within LIMIT
+    total: float | None  # s; None: not finished within the limit
     cpu: float | None  # s, the browser's processes
     elk_runs: int | None
     load: float | None  # 1-minute load average before the run
@@ -100,13 +103,13 @@ def wires(doc: dict[str, Any]) -> int:
     return count
 
 
-def browser_cpu() -> float | None:
-    """CPU seconds (user + system) of this process's descendants whose command line names Chromium; None off Linux."""
+def browser_processes() -> list[tuple[int, bytes, float]] | None:
+    """This process's descendants whose command line names Chromium: pid, command line, CPU seconds; None off Linux."""
     proc = Path("/proc")
     if not proc.is_dir():
         return None
     parents: dict[int, int] = {}
-    times: dict[int, float] = {}
+    found: dict[int, tuple[bytes, float]] = {}
     ticks = os.sysconf("SC_CLK_TCK")
     for entry in proc.iterdir():
         if not entry.name.isdigit():
@@ -118,16 +121,30 @@ def browser_cpu() -> float | None:
             continue  # ended meanwhile
         parents[int(entry.name)] = int(fields[1])
         if b"chrom" in cmdline:
-            times[int(entry.name)] = (int(fields[11]) + int(fields[12])) / ticks
+            found[int(entry.name)] = (cmdline, (int(fields[11]) + int(fields[12])) / ticks)
     me = os.getpid()
-    total = 0.0
-    for pid, seconds in times.items():
+    out = []
+    for pid, (cmdline, seconds) in found.items():
         ancestor = parents.get(pid)
         while ancestor is not None and ancestor not in (me, 0, 1):
             ancestor = parents.get(ancestor)
         if ancestor == me:
-            total += seconds
-    return total
+            out.append((pid, cmdline, seconds))
+    return out
+
+
+def browser_cpu() -> float | None:
+    """CPU seconds (user + system) that the browser's processes have spent."""
+    processes = browser_processes()
+    return None if processes is None else sum(seconds for _, _, seconds in processes)
+
+
+def end_renderers() -> None:
+    """Kill the browser's page processes (a page still busy after the limit)."""
+    for pid, cmdline, _ in browser_processes() or []:
+        if b"--type=renderer" in cmdline:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
 
 
 def load_average() -> float | None:
@@ -137,8 +154,8 @@ def load_average() -> float | None:
         return None
 
 
-def open_once(browser: Browser, base_url: str, n: int) -> Row:
-    """Open chain(n) in a fresh page and time it."""
+def open_once(browser: Browser, base_url: str, n: int, limit: float = LIMIT) -> Row:
+    """Open chain(n) in a fresh page and time it; not finished after `limit` seconds, the page is ended."""
     doc = chain(n, symbolic=False)
     name = f"chain{n}.json"
     context = browser.new_context(viewport=VIEWPORT)
@@ -152,26 +169,33 @@ def open_once(browser: Browser, base_url: str, n: int) -> Row:
         payload: FilePayload = {"name": name, "mimeType": "application/json", "buffer": json.dumps(doc).encode()}
         page.get_by_test_id("open-file").set_input_files(files=[payload])
         drawn: float | None
+        # Playwright's own time-out waits for a page that is busy for minutes in one task: a watchdog ends it
+        watchdog = threading.Timer(limit, end_renderers)
+        watchdog.start()
         try:
             handle = page.wait_for_function(
-                DRAWN_JS, arg=[len(doc["components"]), wires(doc), name], polling="raf", timeout=LIMIT * 1000
+                DRAWN_JS, arg=[len(doc["components"]), wires(doc), name], polling="raf", timeout=limit * 1000
             )
             drawn = float(handle.json_value())
-        except PlaywrightTimeoutError:
+        except PlaywrightError:  # timed out, or the page ended by the watchdog
             drawn = None
+        finally:
+            watchdog.cancel()
+        if drawn is None:  # (the page's CPU time went with it)
+            end_renderers()
+            return Row(n, len(doc["components"]), None, None, None, None, None, None, load)
         cpu_after = browser_cpu()
         cpu = cpu_after - cpu_before if cpu_before is not None and cpu_after is not None else None
         opened_at = page.evaluate("() => window.__gsOpenedAt")
         layouts = page.evaluate(LAYOUT_JS)
         layout = layouts[-1] if layouts else None
-        total = (drawn - opened_at) / 1000 if drawn is not None and opened_at is not None else None
+        total = (drawn - opened_at) / 1000 if opened_at is not None else None
         row = Row(n, len(doc["components"]), None, None, None, total, cpu, None, load)
         if layout is not None and opened_at is not None:
             row.open = (layout["start"] - opened_at) / 1000
             row.layout = layout["duration"] / 1000
             row.elk_runs = layout["runs"]
-            if drawn is not None:
-                row.draw = (drawn - layout["start"] - layout["duration"]) / 1000
+            row.draw = (drawn - layout["start"] - layout["duration"]) / 1000
         return row
     finally:
         context.close()
@@ -181,7 +205,7 @@ def seconds(value: float | None, unfinished: str = "-") -> str:
     return unfinished if value is None else f"{value:.2f} s"
 
 
-def table(rows: list[Row], chromium: str) -> list[str]:
+def table(rows: list[Row], chromium: str, limit: float = LIMIT) -> list[str]:
     cpus = os.cpu_count()
     lines = [
         f"Editor, opening a layout-less numeric chain (`make bench-editor`, {datetime.now(UTC):%Y-%m-%d}, "
@@ -196,7 +220,7 @@ def table(rows: list[Row], chromium: str) -> list[str]:
         load = "-" if r.load is None else f"{r.load:.1f}"
         lines.append(
             f"| chain of {r.n:,} shafts | {r.components:,} | {seconds(r.open)} | {layout} | {seconds(r.draw)} | "
-            f"{seconds(r.total, f'> {LIMIT:g} s')} | {seconds(r.cpu)} | {load} | **{r.verdict}** |"
+            f"{seconds(r.total, f'> {limit:g} s')} | {seconds(r.cpu)} | {load} | **{r.verdict}** |"
         )
     return lines
 
@@ -205,6 +229,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0] if __doc__ else None)
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="shafts per chain, comma-separated")
     parser.add_argument("--runs", type=int, default=1, help="runs per size; the shortest total is shown")
+    parser.add_argument("--limit", type=float, default=LIMIT, help="seconds after which an open counts as not finished")
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
     if not (EDITOR / "index.html").is_file():
@@ -220,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
                     runs = []
                     for _ in range(max(1, args.runs)):
                         started = time.monotonic()
-                        runs.append(open_once(browser, live.base_url, n))
+                        runs.append(open_once(browser, live.base_url, n, args.limit))
                         r = runs[-1]
                         print(
                             f"chain of {n:,} shafts: total {seconds(r.total, 'not finished')}, layout "
@@ -235,7 +260,7 @@ def main(argv: list[str] | None = None) -> int:
         traceback.print_exc()
         print(f"The benchmark could not run: {error}", file=sys.stderr)
         return 1
-    lines = table(rows, chromium)
+    lines = table(rows, chromium, args.limit)
     print("\n".join(lines))
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text("\n".join(lines) + "\n", encoding="utf-8")

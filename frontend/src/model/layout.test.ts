@@ -170,9 +170,14 @@ describe('automatic layout', () => {
     const { graph } = buildLayoutGraph(doc);
     // quadratic (every component scanned for each shaft) this took about 40 s; linear, well under 1 s
     expect(performance.now() - started).toBeLessThan(10_000);
-    expect(graph.children?.slice(0, 5).map((c) => c.id)).toEqual(['s1', 'f1', 's2', 'g2', 's3']);
-    expect(graph.children?.at(-1)?.id).toBe('s3000');
-    expect(graph.edges).toHaveLength(2 * 2999);
+    // large: each connector rides in the box of the shaft on its left, which feeds only it
+    expect(graph.children?.slice(0, 3).map((c) => c.id)).toEqual(['s1', 's2', 's3']);
+    expect(graph.children).toHaveLength(3000);
+    expect(graph.edges?.slice(0, 2).map((e) => `${e.sources.join()} -> ${e.targets.join()}`)).toEqual([
+      'f1.b -> s2.in',
+      'g2.secondary -> s3.in',
+    ]);
+    expect(graph.edges).toHaveLength(2999);
   }, 60_000);
 
   it('cutIntoRows: rows of equal length from the left, one below the other, shaped like a screen', () => {

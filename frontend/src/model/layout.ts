@@ -102,11 +102,17 @@ export function footprintRect(c: DraftComponent, center: { x: number; y: number 
 const SATELLITE_ABOVE: ReadonlySet<ComponentType> = new Set(['torque_input']);
 const SATELLITE_BELOW: ReadonlySet<ComponentType> = new Set(['speed_sensor', 'ground', 'torsion_sensor']);
 
-/** A box: one main component with the satellites drawn above and below it. */
+/**
+ * A box: one main component with the satellites drawn above and below it, and in a large graph
+ * maybe a trailing connector drawn right after it (see trailingConnectors).
+ */
 interface Box {
   main: DraftComponent;
   above: DraftComponent[];
   below: DraftComponent[];
+  trailing?: DraftComponent;
+  /** Every component drawn in the box. */
+  members: DraftComponent[];
   width: number;
   height: number;
   /** Offsets of each member's footprint in the box. */
@@ -128,6 +134,7 @@ function makeBox(
   above: DraftComponent[],
   below: DraftComponent[],
   footprintOf: FootprintOf,
+  trailing?: DraftComponent,
 ): Box {
   const f = footprintOf(main);
   const top = row(above, footprintOf);
@@ -158,7 +165,97 @@ function makeBox(
     }
     y += bottom.height;
   }
-  return { main, above, below, width, height: y, offsets };
+  const members = [...above, main, ...below];
+  if (!trailing) return { main, above, below, members, width, height: y, offsets };
+  // one layer spacing to the right of the column, its ports in line with the shaft's (straight wires)
+  const t = footprintOf(trailing);
+  const tSize = NODE_SIZE[trailing.type];
+  const centre = (offsets.get(main.id)?.y ?? 0) + f.symbolY + NODE_SIZE[main.type].height / 2;
+  const tTop = centre - tSize.height / 2 - t.symbolY;
+  const down = Math.max(0, -tTop); // a trailing connector taller than the column above its shaft
+  for (const [id, o] of offsets) offsets.set(id, { x: o.x, y: o.y + down });
+  offsets.set(trailing.id, { x: width + SPACING_LAYERS, y: tTop + down });
+  return {
+    main,
+    above,
+    below,
+    trailing,
+    members: [...members, trailing],
+    width: width + SPACING_LAYERS + t.width,
+    height: Math.max(y, tTop + t.height) + down,
+    offsets,
+  };
+}
+
+const SPACING_LAYERS = Number(ELK_OPTIONS['elk.layered.spacing.nodeNodeBetweenLayers']);
+
+/**
+ * In a large graph (LARGE_LAYOUT), the connectors that only join two rigid shafts from left to
+ * right (a flexible shaft, a spur gear or a clutch in a chain) ride in the box of the shaft on
+ * their left when that shaft feeds nothing else, right after it, in line: ELK then lays out half
+ * the nodes and ports of a chain, in about half the time. Keyed by the shaft they follow.
+ */
+function trailingConnectors(
+  doc: DraftDocument,
+  byId: ReadonlyMap<string, DraftComponent>,
+  hasSatellites: (id: string) => boolean,
+): Map<string, DraftComponent> {
+  const isShaft = (v: unknown): v is string => typeof v === 'string' && byId.get(v)?.type === 'rigid_shaft';
+  const feeds = new Map<string, number>(); // how many ports on a left-hand side each shaft feeds
+  const candidates: [string, DraftComponent][] = [];
+  for (const c of doc.components) {
+    if (c.type === 'rigid_shaft') continue;
+    const slots = portSlots(c);
+    for (const slot of slots) {
+      if (slot.side === 'left' && isShaft(slot.value)) feeds.set(slot.value, (feeds.get(slot.value) ?? 0) + 1);
+    }
+    const [left, right] = [slots.find((x) => x.side === 'left'), slots.find((x) => x.side === 'right')];
+    if (slots.length !== 2 || !left || !right || hasSatellites(c.id)) continue;
+    if (isShaft(left.value) && isShaft(right.value) && left.value !== right.value) candidates.push([left.value, c]);
+  }
+  return new Map(candidates.filter(([shaft]) => feeds.get(shaft) === 1));
+}
+
+/** The ELK ports of a connector whose symbol's top left corner is at (sx, sy) in its box, and its edges. */
+function connectorPorts(
+  c: DraftComponent,
+  sx: number,
+  sy: number,
+  byId: ReadonlyMap<string, DraftComponent>,
+  trailing: boolean,
+): { ports: ElkPort[]; edges: ElkExtendedEdge[] } {
+  const size = NODE_SIZE[c.type];
+  const ports: ElkPort[] = [];
+  const edges: ElkExtendedEdge[] = [];
+  const slots = portSlots(c);
+  const bySide = new Map<Side, number>();
+  for (const s of slots) bySide.set(s.side, (bySide.get(s.side) ?? 0) + 1);
+  const index = new Map<Side, number>();
+  for (const s of slots) {
+    const i = index.get(s.side) ?? 0;
+    index.set(s.side, i + 1);
+    // a trailing connector's left-hand port meets its host shaft inside the box: no port, no edge
+    if (trailing && s.side === 'left') continue;
+    const fraction = (i + 1) / ((bySide.get(s.side) ?? 1) + 1);
+    const x = s.side === 'left' ? sx : s.side === 'right' ? sx + size.width : sx + size.width * fraction;
+    const y = s.side === 'top' ? sy : s.side === 'bottom' ? sy + size.height : sy + size.height * fraction;
+    ports.push({
+      id: `${c.id}.${s.key}`,
+      x,
+      y,
+      width: 0,
+      height: 0,
+      layoutOptions: { 'elk.port.side': ELK_SIDE[s.side] },
+    });
+    const target = typeof s.value === 'string' ? byId.get(s.value) : undefined;
+    if (target?.type !== 'rigid_shaft' || target.id === c.id) continue;
+    edges.push(
+      s.side === 'left'
+        ? { id: `${c.id}:${s.key}`, sources: [`${target.id}.out`], targets: [`${c.id}.${s.key}`] }
+        : { id: `${c.id}:${s.key}`, sources: [`${c.id}.${s.key}`], targets: [`${target.id}.in`] },
+    );
+  }
+  return { ports, edges };
 }
 
 function targetOf(c: DraftComponent): string | undefined {
@@ -210,6 +307,8 @@ const ELK_SIDE: Record<Side, string> = { left: 'WEST', right: 'EAST', top: 'NORT
 export interface LayoutGraph {
   graph: ElkNode;
   boxes: Map<string, Box>;
+  /** Of LARGE_LAYOUT components or more (not counting satellites): laid out the cheaper way. */
+  large: boolean;
 }
 
 /** The ELK graph of a document (see the top of this file). */
@@ -256,6 +355,11 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
     for (const id of connectorsAt.get(shaft) ?? []) put(id);
   }
   for (const c of doc.components) put(c.id);
+  const large = order.length >= LARGE_LAYOUT;
+  const trailing = large
+    ? trailingConnectors(doc, byId, (id) => above.has(id) || below.has(id))
+    : new Map<string, DraftComponent>();
+  const riding = new Set([...trailing.values()].map((c) => c.id));
 
   // each footprint once (they take the port slots apart)
   const footprints = new Map<DraftComponent, Footprint>();
@@ -269,20 +373,23 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
   const edges: ElkExtendedEdge[] = [];
   for (const id of order) {
     const c = byId.get(id);
-    if (!c) continue;
-    const box = makeBox(c, above.get(id) ?? [], below.get(id) ?? [], footprintOf);
+    if (!c || riding.has(id)) continue;
+    const box = makeBox(c, above.get(id) ?? [], below.get(id) ?? [], footprintOf, trailing.get(id));
     boxes.set(id, box);
-    const offset = box.offsets.get(id) ?? { x: 0, y: 0 };
-    const f = footprintOf(c);
-    const size = NODE_SIZE[c.type];
-    const sx = offset.x + f.symbolX;
-    const sy = offset.y + f.symbolY;
+    const symbolAt = (m: DraftComponent) => {
+      const offset = box.offsets.get(m.id) ?? { x: 0, y: 0 };
+      const f = footprintOf(m);
+      return { sx: offset.x + f.symbolX, sy: offset.y + f.symbolY };
+    };
+    const { sx, sy } = symbolAt(c);
     const ports: ElkPort[] = [];
     if (c.type === 'rigid_shaft') {
+      const size = NODE_SIZE[c.type];
       for (const [key, side, x] of [
         ['in', 'WEST', sx],
         ['out', 'EAST', sx + size.width],
       ] as const) {
+        if (key === 'out' && box.trailing) continue; // it feeds only its trailing connector
         ports.push({
           id: `${id}.${key}`,
           x,
@@ -293,32 +400,15 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
         });
       }
     } else {
-      const slots = portSlots(c);
-      const bySide = new Map<Side, number>();
-      for (const s of slots) bySide.set(s.side, (bySide.get(s.side) ?? 0) + 1);
-      const index = new Map<Side, number>();
-      for (const s of slots) {
-        const i = index.get(s.side) ?? 0;
-        index.set(s.side, i + 1);
-        const fraction = (i + 1) / ((bySide.get(s.side) ?? 1) + 1);
-        const x = s.side === 'left' ? sx : s.side === 'right' ? sx + size.width : sx + size.width * fraction;
-        const y = s.side === 'top' ? sy : s.side === 'bottom' ? sy + size.height : sy + size.height * fraction;
-        ports.push({
-          id: `${id}.${s.key}`,
-          x,
-          y,
-          width: 0,
-          height: 0,
-          layoutOptions: { 'elk.port.side': ELK_SIDE[s.side] },
-        });
-        const target = typeof s.value === 'string' ? byId.get(s.value) : undefined;
-        if (target?.type !== 'rigid_shaft' || target.id === id) continue;
-        edges.push(
-          s.side === 'left'
-            ? { id: `${id}:${s.key}`, sources: [`${target.id}.out`], targets: [`${id}.${s.key}`] }
-            : { id: `${id}:${s.key}`, sources: [`${id}.${s.key}`], targets: [`${target.id}.in`] },
-        );
-      }
+      const own = connectorPorts(c, sx, sy, byId, false);
+      ports.push(...own.ports);
+      edges.push(...own.edges);
+    }
+    if (box.trailing) {
+      const at = symbolAt(box.trailing);
+      const rides = connectorPorts(box.trailing, at.sx, at.sy, byId, true);
+      ports.push(...rides.ports);
+      edges.push(...rides.edges);
     }
     children.push({
       id,
@@ -328,7 +418,7 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
       layoutOptions: { 'elk.portConstraints': 'FIXED_POS' },
     });
   }
-  return { graph: { id: 'root', layoutOptions: { ...ELK_OPTIONS }, children, edges }, boxes };
+  return { graph: { id: 'root', layoutOptions: { ...ELK_OPTIONS }, children, edges }, boxes, large };
 }
 
 /** Canvas positions (node centres) of every component from ELK's answer. */
@@ -337,7 +427,7 @@ export function positionsFromLayout(layout: LayoutGraph, result: ElkNode): Posit
   for (const child of result.children ?? []) {
     const box = layout.boxes.get(child.id);
     if (!box) continue;
-    for (const member of [...box.above, box.main, ...box.below]) {
+    for (const member of box.members) {
       const offset = box.offsets.get(member.id) ?? { x: 0, y: 0 };
       const f = footprint(member);
       const size = NODE_SIZE[member.type];
@@ -394,9 +484,10 @@ export function shouldWrap(width: number, height: number): boolean {
 }
 
 /**
- * Graphs of this many ELK nodes or more (a chain of 150 shafts; no preset comes near) are cut
- * into rows here (cutIntoRows) instead of being laid out a second time by ELK with its graph
- * wrapping: each ELK run of a graph that large takes seconds.
+ * Drawings of this many components or more, not counting the satellites (a chain of 150 shafts;
+ * no preset comes near), are laid out the cheaper way: each ELK run of a graph that large takes
+ * seconds. Their simple connectors ride in their shafts' boxes (trailingConnectors), and a row
+ * too long is cut into rows here (cutIntoRows) rather than laid out a second time by ELK.
  */
 export const LARGE_LAYOUT = 300;
 /** The vertical gap between the rows that cutIntoRows makes. */
@@ -479,9 +570,7 @@ export async function layoutPositions(doc: DraftDocument): Promise<Positions> {
   const engine = await elk();
   const result = await engine.layout(layout.graph);
   if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return done(positionsFromLayout(layout, result), 1);
-  if ((layout.graph.children?.length ?? 0) >= LARGE_LAYOUT) {
-    return done(positionsFromLayout(layout, cutIntoRows(result)), 1);
-  }
+  if (layout.large) return done(positionsFromLayout(layout, cutIntoRows(result)), 1);
   const wrapped = buildLayoutGraph(doc);
   wrapped.graph.layoutOptions = { ...wrapped.graph.layoutOptions, ...WRAP_OPTIONS };
   return done(positionsFromLayout(wrapped, await engine.layout(wrapped.graph)), 2);
