@@ -6,6 +6,7 @@
     python benchmarks/run.py --only sparse   # only the dense vs sparse answers (results/sparse.md)
     python benchmarks/run.py --only modes    # only the transmission analysis (results/modes.md)
     python benchmarks/run.py --only analysis # only the dynamic analysis (results/analysis.md)
+    python benchmarks/run.py --only studies  # only the parameter studies in batch vs a loop (results/studies.md)
 
 For each case: gearspace's ``build_model`` is timed in this process (``time.perf_counter``,
 best of 3 when a run takes under 5 s, sympy's cache cleared before each run) and its peak
@@ -42,12 +43,14 @@ from benchmarks.reference_runs import QUICK_REFERENCE_MEMORY_BELOW, REFERENCE_ME
 from benchmarks.reporting import RESULTS, machine_lines, write_results
 from benchmarks.shift_tables import modes_section, run_modes
 from benchmarks.sparse_answers import run_sparse, sparse_section
+from benchmarks.studies import run_studies, studies_section
 
 # --only NAME: the section's title, how it runs and reads (quick -> lines), and its file in results/
 ONLY: dict[str, tuple[str, Callable[[bool], list[str]], str]] = {
     "sparse": ("sparse answers", lambda quick: sparse_section(run_sparse(quick)), "sparse.md"),
     "modes": ("transmission analysis", lambda quick: modes_section(run_modes()), "modes.md"),
     "analysis": ("dynamic analysis", lambda quick: analysis_section(run_analysis()), "analysis.md"),
+    "studies": ("parameter studies", lambda quick: studies_section(run_studies(quick)), "studies.md"),
 }
 
 
@@ -107,7 +110,7 @@ def main(argv: list[str] | None = None) -> int:
         choices=list(ONLY),
         help="run only one section: sparse, the dense vs sparse answers of the numeric chain (written to "
         "results/sparse.md); modes, the transmission analysis of the presets (results/modes.md); analysis, the dynamic "
-        "analysis (results/analysis.md)",
+        "analysis (results/analysis.md); studies, a parameter study in batch against the plain loop (results/studies.md)",
     )
     args = parser.parse_args(argv)
     if args.only:

@@ -18,6 +18,7 @@ from tests.helpers import (
     flex,
     gear,
     ground,
+    load_json,
     planetary,
     shaft,
     speed_sensor,
@@ -369,6 +370,42 @@ def test_planetary_teeth_mismatch() -> None:
     )
     (w,) = warnings_of(doc, Code.PLANETARY_TEETH_MISMATCH)
     assert w.components == ("p",) and "78" in w.message
+    # 2 teeth off: what profile-shifted pinions take up (issue 18: it read like an error)
+    assert "A difference of 2 teeth is taken up by profile-shifted pinions" in w.message
+    assert "check the teeth" not in w.message
+
+
+@pytest.mark.parametrize(
+    ("teeth", "expected"),
+    [
+        ((30, 77, 23), "A difference of 1 tooth is taken up by profile-shifted pinions"),
+        ((30, 74, 23), "A difference of 2 teeth is taken up by profile-shifted pinions"),
+        ((10, 50, 10), "A difference of 20 teeth is more than profile-shifted gears take up (2 at most): check the"),
+        ((30, 79, 23), "A difference of 3 teeth is more than profile-shifted gears take up"),
+    ],
+)
+def test_planetary_teeth_mismatch_says_when_profile_shift_explains_it(
+    teeth: tuple[int, int, int], expected: str
+) -> None:
+    z_sun, z_ring, z_planet = teeth
+    doc = document(
+        shaft("s"),
+        shaft("c"),
+        shaft("r"),
+        planetary("p", sun="s", carrier="c", ring="r", z_sun=z_sun, z_ring=z_ring, z_planets=[z_planet]),
+    )
+    (w,) = warnings_of(doc, Code.PLANETARY_TEETH_MISMATCH)
+    assert w.severity == "warning"
+    assert f"z_R = z_S + 2 z_P = {z_sun + 2 * z_planet}" in w.message and expected in w.message
+    assert "The model uses the numbers as given" in w.message
+
+
+def test_the_ths_ii_preset_explains_its_profile_shifted_pinions() -> None:
+    doc = load_json(EXAMPLES / "ths_ii_power_split.json")
+    (w,) = [d for d in gearspace.validate(doc) if d.code == Code.PLANETARY_TEETH_MISMATCH]
+    assert w.severity == "warning" and w.components == ("psd",)
+    assert w.message.startswith("The planetary set 'psd' has z_S = 30, z_R = 78, z_P = 23: standard (unshifted)")
+    assert "profile-shifted pinions" in w.message and "THS-II" in w.message
 
 
 def test_missing_values() -> None:
@@ -404,9 +441,9 @@ def test_ineffective_planetary() -> None:
 def test_examples_have_no_diagnostics() -> None:
     for path in sorted(EXAMPLES.glob("*.json")):
         found = [(d.code, d.components) for d in gearspace.validate(path)]
-        # but the THS-II preset's documented warning: Toyota's profile-shifted power-split pinions
+        # but the THS-II presets' documented warning: Toyota's profile-shifted power-split pinions
         # (23 teeth) do not fit z_R = z_S + 2 z_P = 76 of standard gears
-        expected = [(Code.PLANETARY_TEETH_MISMATCH, ("psd",))] if path.stem == "ths_ii_power_split" else []
+        expected = [(Code.PLANETARY_TEETH_MISMATCH, ("psd",))] if path.stem.startswith("ths_ii") else []
         assert found == expected, path.name
 
 
@@ -600,3 +637,14 @@ def test_the_dynamic_analysis_warnings() -> None:
     linear = analysis.linear_model(gearspace.build_model(document(shaft("s", 1, 1), torque("T", "s")), symbolic=False))
     unstable = dataclasses.replace(linear, A=-linear.A)
     assert [d.code for d in analysis.mode_warnings(unstable)] == [Code.UNSTABLE_MODEL]
+    # a slip-phase shift whose clutch cannot bring the driven shaft into step, and one that locks too weak to hold
+    pair = document(shaft("a", 0.5), shaft("b", 1.5), clutch("c", "a", "b", False), torque("T", "a"))
+
+    def press(profile: dict[str, Any]) -> list[str]:
+        slip = {"from": [], "to": ["c"], "start": 0.5, "clutch_torque": profile, "output": "b", "engine": "a"}
+        shift = {"slip": slip, "inputs": {"T": {"kind": "constant", "value": 30}}, "t_end": 3}
+        return codes(analyze_request(pair, {"modes": False, "shift": {**shift, "initial_state": {"a": 50, "b": 0}}}))
+
+    assert press({"kind": "constant", "value": 10}) == [Code.CLUTCH_NOT_LOCKED.value]
+    weak = {"kind": "table", "points": [[0, 120], [1.0, 120], [1.1, 1]]}
+    assert press(weak) == [Code.CLUTCH_SLIPS_AFTER_LOCK.value]

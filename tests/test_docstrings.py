@@ -30,6 +30,7 @@ PACKAGES = [
     "gearspace.transmission",
     "gearspace.analysis",
     "gearspace.export",
+    "gearspace.study",
     "gearspace.data",
     "gearspace.api",
 ]

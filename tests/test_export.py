@@ -12,6 +12,7 @@ import copy
 import functools
 import inspect
 import json
+import re
 import runpy
 import shutil
 import subprocess
@@ -28,7 +29,7 @@ from gearspace import __version__
 from gearspace.__main__ import main
 from gearspace.core import exporters
 from gearspace.export import EXPORT_FORMATS, ExportError, MissingValues, export, stem, to_control
-from tests.helpers import EXAMPLES, document, flex, gear, load_json, present, shaft, speed_sensor, sym, torque
+from tests.helpers import EXAMPLES, document, flex, gear, ground, load_json, present, shaft, speed_sensor, sym, torque
 
 CASES = ["paper_fig3", "eight_speed_automatic"]
 # Other values for build(**values) and for the edited .m script: an inertia, a damping, a stiffness.
@@ -217,6 +218,79 @@ def test_reserved_symbol_names_are_renamed_in_python(tmp_path: Path) -> None:
     assert_control_system(namespace["sys_model"], model)
     changed = gearspace.build_model(with_values(reserved_names_document(), {"np": 0.4, "D": 2e4}))
     assert_control_system(namespace["build"](np_=0.4, D_=2e4), changed)
+
+
+# A pole line of the summary: "    -1.3002 +/- 50.489j   8.03824 Hz, damping ratio 0.02574" or "    -0.0125   time ..."
+POLE_LINE = re.compile(r"^ {4}(?P<re>\S+)(?: \+/- (?P<im>\S+)j)? {3}(?P<what>.+)$")
+
+
+def run_script(path: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    """The venv's Python (the tests' own, with python-control) on ``args``, in the script's folder."""
+    return subprocess.run(
+        [sys.executable, *args], cwd=path.parent, capture_output=True, text=True, timeout=120, check=False
+    )
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_python_control_script_run_as_a_program_prints_a_summary(case: str, tmp_path: Path) -> None:
+    """Issue 18: it printed nothing. States, inputs, outputs by name, then every pole (a pair once)."""
+    model = gearspace.build_model(example(case))
+    path = tmp_path / "exported.py"
+    path.write_text(model.export("python-control").text, encoding="utf-8")
+    done = run_script(path, str(path))
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+    lines = done.stdout.splitlines()
+    ids = names(model, control=True)
+    n = len(ids["states"])
+    assert lines[0] == (
+        f"{stem(model.topology.name)}: {n} states, {len(ids['inputs'])} inputs, {len(ids['outputs'])} outputs"
+    )
+    assert lines[1:4] == [f"  {kind}: {', '.join(ids[kind])}" for kind in ("states", "inputs", "outputs")]
+    assert lines[4] == f"  poles (1/s), {n}:"
+    shown: list[complex] = []
+    for line in lines[5:]:
+        match = POLE_LINE.match(line)
+        assert match, line
+        re_part, im_part = float(match["re"]), float(match["im"] or 0)
+        shown += [complex(re_part, im_part), complex(re_part, -im_part)] if match["im"] else [complex(re_part)]
+        # a pair's frequency and damping ratio, a real pole's time constant: of the pole printed (6 digits)
+        if match["im"]:
+            pole = complex(re_part, im_part)
+            pair = re.fullmatch(r"(\S+) Hz, damping ratio (\S+)", match["what"])
+            assert pair, line
+            assert float(pair[1]) == pytest.approx(abs(pole) / (2 * np.pi), rel=1e-5)
+            assert float(pair[2]) == pytest.approx(-re_part / abs(pole), rel=1e-3)
+        elif re_part != 0:
+            tau = re.fullmatch(r"time constant (\S+) s", match["what"])
+            assert tau and float(tau[1]) == pytest.approx(-1 / re_part, rel=1e-5)
+    # every eigenvalue of A, each to the 6 significant digits printed
+    expected = sorted(np.linalg.eigvals(np.asarray(model.A)), key=lambda p: (p.real, p.imag))
+    assert len(shown) == len(expected) == n
+    for got, want in zip(sorted(shown, key=lambda p: (p.real, p.imag)), expected, strict=True):
+        assert abs(got - want) <= 1e-5 * max(abs(want), 1e-300), (got, want)
+
+
+def test_python_control_script_imported_or_run_by_runpy_prints_nothing(tmp_path: Path) -> None:
+    path = tmp_path / "exported.py"
+    path.write_text(gearspace.build_model(example("paper_fig3")).export("python-control").text, encoding="utf-8")
+    imported = run_script(path, "-c", "import exported; print(exported.sys_model.nstates, end='')")
+    assert (imported.returncode, imported.stdout, imported.stderr) == (0, "4", "")
+    by_runpy = run_script(path, "-c", f"import runpy; runpy.run_path({str(path)!r})")
+    assert (by_runpy.returncode, by_runpy.stdout, by_runpy.stderr) == (0, "", "")
+    # print_summary is there to call, on sys_model or another system
+    called = run_script(path, "-c", "import exported; exported.print_summary(exported.build(k=7000.0))")
+    assert called.stdout.startswith("paper_fig_3_conventional_drivetrain_with_differential: 4 states"), called.stderr
+
+
+def test_python_control_summary_of_a_model_without_states(tmp_path: Path) -> None:
+    model = gearspace.build_model(document(shaft("a", 0.2, 0.1), ground("gnd", "a"), torque("T", "a")), symbolic=False)
+    assert model.dof == 0
+    path = tmp_path / "locked.py"
+    path.write_text(model.export("python-control").text, encoding="utf-8")
+    done = run_script(path, str(path))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[0] == "model: 0 states, 1 inputs, 0 outputs"
+    assert "  states: none" in done.stdout and done.stdout.splitlines()[-1] == "  poles: none"
 
 
 # -- MATLAB / GNU Octave ----------------------------------------------------------------------------

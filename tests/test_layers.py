@@ -32,7 +32,7 @@ PACKAGE = "gearspace"
 
 # The parts of the package (a module or a subpackage under gearspace) and the parts each may import,
 # besides itself. A new part fails test_every_module_has_a_layer until it is placed here.
-LIBRARY_BELOW_THE_SERVICE = frozenset({"core", "transmission", "analysis", "export", "version", "data"})
+LIBRARY_BELOW_THE_SERVICE = frozenset({"core", "transmission", "analysis", "export", "study", "version", "data"})
 ALLOWED_IMPORTS: dict[str, frozenset[str]] = {
     "core": frozenset(),  # the engine imports nothing of the package above it, not even inside functions
     "version": frozenset(),
@@ -40,6 +40,7 @@ ALLOWED_IMPORTS: dict[str, frozenset[str]] = {
     "transmission": frozenset({"core", "analysis", "export", "version", "data"}),
     "analysis": frozenset({"core", "transmission", "export", "version", "data"}),
     "export": frozenset({"core", "transmission", "analysis", "version", "data"}),
+    "study": frozenset({"core", "transmission", "analysis", "version", "data"}),  # parameter studies, above them
     "": LIBRARY_BELOW_THE_SERVICE,  # gearspace/__init__.py, the facade: the library, not the service
     "api": LIBRARY_BELOW_THE_SERVICE | {""},
     "__main__": LIBRARY_BELOW_THE_SERVICE | {"", "api"},

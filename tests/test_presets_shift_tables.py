@@ -109,8 +109,13 @@ def presets_with_a_table() -> list[Path]:
     return [p for p in sorted(EXAMPLES.glob("*.json")) if "shift_table" in load_json(p)]
 
 
+# the drivetrain presets around the gearboxes (issue 18; tests/test_drivetrain_presets.py checks that their tables
+# and ratios are the gearboxes')
+DRIVETRAINS = {"eight_speed_drivetrain", "ten_speed_drivetrain", "ths_ii_drivetrain"}
+
+
 def test_the_presets_with_a_table() -> None:
-    assert {p.stem for p in presets_with_a_table()} == {*GEARED, "ths_ii_power_split"}
+    assert {p.stem for p in presets_with_a_table()} == {*GEARED, "ths_ii_power_split", *DRIVETRAINS}
     for name, (table, _) in GEARED.items():
         modes = present(gearspace.load(preset(name)).shift_table).modes
         assert [m.name for m in modes] == list(table), name
@@ -235,6 +240,6 @@ def test_every_preset_validates() -> None:
         assert [d for d in diagnostics if d.severity.value == "error"] == [], path.name
         warnings = sorted((d.code.value, tuple(d.components)) for d in diagnostics)
         # the only warning: Toyota's power-split pinions (23 teeth, profile shifted) do not fit
-        # z_R = z_S + 2 z_P = 76 of standard gears; explained in the preset's description
-        expected = [("planetary_teeth_mismatch", ("psd",))] if path.stem == "ths_ii_power_split" else []
+        # z_R = z_S + 2 z_P = 76 of standard gears; explained in the presets' descriptions
+        expected = [("planetary_teeth_mismatch", ("psd",))] if path.stem.startswith("ths_ii") else []
         assert warnings == expected, path.name

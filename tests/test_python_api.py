@@ -373,8 +373,8 @@ def test_model_repr_is_one_screen(path: Any) -> None:
     assert len(lines) <= 15
     assert max(len(line) for line in lines) <= 120
     assert lines[0] == f"Model({model.topology.name!r})"
-    # the THS-II preset's one documented warning: its profile-shifted power-split pinions
-    warnings = 1 if path.stem == "ths_ii_power_split" else 0
+    # the THS-II presets' one documented warning: their profile-shifted power-split pinions
+    warnings = 1 if path.stem.startswith("ths_ii") else 0
     assert f"coordinates ({model.dof}):" in text and f"warnings ({warnings}):" in text
     assert f"symbols ({len(model.symbols)}):" in text if model.symbols else "symbols (0):" in text
 

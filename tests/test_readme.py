@@ -17,6 +17,7 @@ import gearspace
 import gearspace.analysis
 import gearspace.core
 import gearspace.export
+import gearspace.study
 from tests.helpers import ROOT, present
 
 DOCTEST_FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
@@ -29,6 +30,8 @@ DOCUMENTED_MODULES = (
     + [f"gearspace.analysis.{m.name}" for m in pkgutil.iter_modules(gearspace.analysis.__path__)]
     + ["gearspace.transmission"]
     + [f"gearspace.transmission.{m.name}" for m in pkgutil.iter_modules(gearspace.transmission.__path__)]
+    + ["gearspace.study"]
+    + [f"gearspace.study.{m.name}" for m in pkgutil.iter_modules(gearspace.study.__path__)]
 )
 
 
@@ -47,15 +50,16 @@ def run_doctest(test: doctest.DocTest) -> None:
 
 @pytest.mark.parametrize("title", ["## Analyze a transmission", "## Dynamics"])
 def test_readme_sessions_of_the_analyses(monkeypatch: pytest.MonkeyPatch, title: str) -> None:
-    """The sessions of "Analyze a transmission" and "Dynamics" print what the README shows."""
+    """The sessions of "Analyze a transmission" and "Dynamics" print what the README shows (each by itself)."""
     monkeypatch.chdir(ROOT)
     text = (ROOT / "README.md").read_text()
     start = text.index(title)
     section = text[start : text.index("\n## ", start + 1)]
-    session = re.search(r"```pycon\n(.*?)```", section, re.S)
-    assert session is not None
+    sessions = re.findall(r"```pycon\n(.*?)```", section, re.S)
+    assert sessions
     parser = doctest.DocTestParser()
-    run_doctest(parser.get_doctest(session.group(1), {}, f"README {title}", "README.md", 0))
+    for i, session in enumerate(sessions):
+        run_doctest(parser.get_doctest(session, {}, f"README {title} ({i + 1})", "README.md", 0))
 
 
 def test_readme_document_example_is_valid() -> None:

@@ -125,6 +125,17 @@ def strict_json(text: str | bytes) -> Any:
     return json.loads(text, parse_constant=reject)
 
 
+def post_analysis(client: TestClient, body: Any) -> dict[str, Any]:
+    """The 200 answer of ``POST /api/v1/analysis`` to ``body``, checked strict JSON of the documented shape."""
+    from gearspace.api.models import AnalysisResponse
+
+    response = client.post("/api/v1/analysis", content=json.dumps(body), headers=JSON)
+    assert response.status_code == 200, response.text[:1000]
+    answer: dict[str, Any] = strict_json(response.content)
+    AnalysisResponse.model_validate(answer)  # the documented shape
+    return answer
+
+
 def post_raw(client: TestClient, path: str, body: bytes, **headers: str) -> httpx.Response:
     response: httpx.Response = client.post(path, content=body, headers={**JSON, **headers})
     return response

@@ -10,17 +10,8 @@ import pytest
 from fastapi import FastAPI
 
 import gearspace
-from gearspace.api.models import AnalysisResponse
-from tests.api.support import JSON, TestClient, assert_error, strict_json
+from tests.api.support import JSON, TestClient, assert_error, post_analysis
 from tests.helpers import EXAMPLES, load_json
-
-
-def post(client: TestClient, body: Any) -> dict[str, Any]:
-    response = client.post("/api/v1/analysis", content=json.dumps(body), headers=JSON)
-    assert response.status_code == 200, response.text[:1000]
-    answer: dict[str, Any] = strict_json(response.content)
-    AnalysisResponse.model_validate(answer)  # the documented shape
-    return answer
 
 
 def paper() -> dict[str, Any]:
@@ -29,7 +20,7 @@ def paper() -> dict[str, Any]:
 
 
 def test_modes_bode_and_step_of_the_paper_example(client: TestClient) -> None:
-    answer = post(
+    answer = post_analysis(
         client,
         {
             "topology": paper(),
@@ -63,12 +54,12 @@ def test_a_shift_of_the_eight_speed_and_the_cache(client: TestClient, app: FastA
             "points": 400,
         },
     }
-    answer = post(client, body)
+    answer = post_analysis(client, body)
     assert answer["modes"] is None
     (event,) = answer["shift"]["events"]
     assert event["time"] == 0.5 and event["energy_lost_j"] > 0
     hits = app.state.cache.hits
-    post(client, body)
+    post_analysis(client, body)
     assert app.state.cache.hits == hits + 1
 
 
@@ -108,4 +99,19 @@ def test_documented_with_examples(client: TestClient) -> None:
     request = spec["components"]["schemas"]["AnalysisRequest"]
     assert request["properties"]["topology"]["$ref"] == "#/components/schemas/Topology"
     for example in content["examples"].values():  # the examples are answered
-        post(client, example["value"])
+        post_analysis(client, example["value"])
+
+
+def test_a_drivetrains_step_gets_the_samples_its_fastest_mode_needs(client: TestClient) -> None:
+    """Without ``points``, a 5 s step of the 8-speed drivetrain is sampled finely enough for its 150 Hz modes."""
+    doc = load_json(EXAMPLES / "eight_speed_drivetrain.json")
+    answer = post_analysis(client, {"topology": doc, "modes": True, "time_response": {"kind": "step", "t_end": 5}})
+    fastest = max(m["frequency_hz"] for m in answer["modes"] if m["kind"] == "oscillating")
+    samples = len(answer["time_response"]["t"])
+    assert fastest > 100
+    assert samples - 1 >= 10 * fastest * 5  # ten per period of the fastest mode
+    assert "coarse_time_grid" not in [w["code"] for w in answer["warnings"]]
+    # points given are kept, and a grid too coarse is said
+    answer = post_analysis(client, {"topology": doc, "time_response": {"kind": "step", "t_end": 5, "points": 1000}})
+    assert len(answer["time_response"]["t"]) == 1000
+    assert "coarse_time_grid" in [w["code"] for w in answer["warnings"]]

@@ -51,7 +51,7 @@ from tests.api.support import (
     strict_json,
     without_values,
 )
-from tests.helpers import ROOT, clutch, document, flex, gear, ground, planetary, shaft, sym
+from tests.helpers import ROOT, clutch, document, flex, gear, ground, planetary, shaft, sym, torque
 from tests.live import Server, running_server
 
 # -- where the codes are provoked -----------------------------------------------------------------------------------
@@ -361,6 +361,12 @@ DIAGNOSTICS: dict[Code, Any] = {
     # the dynamic analysis: a spring between two free inertias without damping; a stiff one sampled too coarsely
     Code.UNDAMPED_MODES: document(shaft("a"), shaft("b"), flex("f", "a", "b", stiffness=100, damping=0)),
     Code.COARSE_TIME_GRID: document(shaft("a"), shaft("b", damping=0.1), flex("f", "a", "b", stiffness=1e9)),
+    # a slip-phase shift (SLIP_SHIFTS): a clutch too weak to bring a driven shaft into step; one that locks and then
+    # loses its torque capacity
+    Code.CLUTCH_NOT_LOCKED: document(shaft("a", 0.5), shaft("b", 1.5), clutch("c", "a", "b", False), torque("T", "a")),
+    Code.CLUTCH_SLIPS_AFTER_LOCK: document(
+        shaft("a", 0.5), shaft("b", 1.5), clutch("c", "a", "b", False), torque("T", "a")
+    ),
     # two engaged clutches side by side: their share of the torque is not fixed by the balance
     Code.INDETERMINATE_TORQUES: document(
         shaft("a"),
@@ -382,12 +388,24 @@ WARNINGS = {
     Code.UNSTABLE_MODEL,
     Code.UNDAMPED_MODES,
     Code.COARSE_TIME_GRID,
+    Code.CLUTCH_NOT_LOCKED,
+    Code.CLUTCH_SLIPS_AFTER_LOCK,
     Code.CHECKS_INCOMPLETE,
 }
 # Found by the transmission analysis (/modes): an enumeration refused, a warning of one mode.
 FROM_THE_MODES = {Code.TOO_MANY_MODES, Code.INDETERMINATE_TORQUES}
 # Found by the dynamic analysis (/analysis with a time response).
 FROM_THE_ANALYSIS = {Code.UNDAMPED_MODES, Code.COARSE_TIME_GRID}
+# Found by a slip-phase shift (/analysis with shift.slip): the shift asked for.
+_SLIP = {"from": [], "to": ["c"], "start": 0.5, "output": "b", "engine": "a"}
+SLIP_SHIFTS: dict[Code, dict[str, Any]] = {
+    Code.CLUTCH_NOT_LOCKED: {"slip": {**_SLIP, "clutch_torque": {"kind": "constant", "value": 10}}},
+    Code.CLUTCH_SLIPS_AFTER_LOCK: {
+        "slip": {**_SLIP, "clutch_torque": {"kind": "table", "points": [[0, 120], [1.0, 120], [1.1, 1]]}}
+    },
+}
+for _shift in SLIP_SHIFTS.values():
+    _shift.update(inputs={"T": {"kind": "constant", "value": 30}}, initial_state={"a": 50}, t_end=3, points=31)
 # Found when the symbolic model is computed, not by /validate (whose checks compute at the values): /model warns.
 FROM_THE_MODEL = {Code.VALUE_DEPENDENT_STRUCTURE}
 # Not a document's diagnostic through the API: a body that is not JSON is the error answer of the same code (the
@@ -407,6 +425,12 @@ def check_diagnostic_code(s: Services, code: Code) -> None:
     elif code in FROM_THE_MODEL:
         response = s.client.post("/api/v1/model", json=DIAGNOSTICS[code])
     elif code is Code.UNSTABLE_MODEL:
+        return
+    elif code in SLIP_SHIFTS:
+        body = {"topology": DIAGNOSTICS[code], "modes": False, "shift": SLIP_SHIFTS[code]}
+        response = s.client.post("/api/v1/analysis", json=body)
+        assert response.status_code == 200, response.text[:300]
+        assert code.value in [d["code"] for d in strict_json(response.content)["warnings"]], response.text[:500]
         return
     elif code in FROM_THE_ANALYSIS:
         body = {"topology": DIAGNOSTICS[code], "time_response": {"kind": "simulation", "t_end": 1, "points": 11}}

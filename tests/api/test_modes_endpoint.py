@@ -91,8 +91,11 @@ def test_bad_requests_get_clear_errors(client: TestClient) -> None:
 def test_documented_in_the_openapi_spec(client: TestClient) -> None:
     operation = client.get("/openapi.json").json()["paths"]["/api/v1/modes"]["post"]
     assert {p["name"] for p in operation["parameters"]} == {"input", "output", "enumerate", "models", "format"}
+    spec = client.get("/openapi.json").json()
     examples = operation["requestBody"]["content"]["application/json"]["examples"]
-    assert "shift_table" in examples["eight_speed_automatic"]["value"]
+    # each preset is written once, in components/examples, and referred to
+    assert examples["eight_speed_automatic"] == {"$ref": "#/components/examples/eight_speed_automatic"}
+    assert "shift_table" in spec["components"]["examples"]["eight_speed_automatic"]["value"]
     assert operation["responses"]["200"]["content"]["application/json"]["schema"] == {
         "$ref": "#/components/schemas/ModesResponse"
     }

@@ -142,9 +142,9 @@ def test_preset_document_is_the_example_and_valid(client: TestClient, preset: st
     assert response.status_code == 200
     assert response.json() == example(preset)
     answer = validate(client, response.json())
-    # the one documented warning of a preset: Toyota's profile-shifted power-split pinions (23 teeth)
-    # do not fit z_R = z_S + 2 z_P of standard gears (its description says so)
-    expected = [("planetary_teeth_mismatch", ["psd"])] if preset == "ths_ii_power_split" else []
+    # the one documented warning of the THS-II presets: Toyota's profile-shifted power-split pinions (23 teeth)
+    # do not fit z_R = z_S + 2 z_P of standard gears (their descriptions say so)
+    expected = [("planetary_teeth_mismatch", ["psd"])] if preset.startswith("ths_ii") else []
     assert [(w["code"], w["components"]) for w in answer.pop("warnings")] == expected
     assert answer == {"valid": True, "errors": []}
 

@@ -72,14 +72,15 @@ def test_a_bad_query_is_answered_before_the_body_is_read(client: TestClient) -> 
 
 
 def test_documented_and_the_old_route_deprecated(client: TestClient) -> None:
-    paths = client.get("/openapi.json").json()["paths"]
+    spec = client.get("/openapi.json").json()
+    paths = spec["paths"]
     new, old = paths["/api/v1/shift-table"]["post"], paths["/api/v1/modes"]["post"]
     assert {p["name"] for p in new["parameters"]} == {p["name"] for p in old["parameters"]}
     assert new["responses"]["200"]["content"]["application/json"]["schema"] == {
         "$ref": "#/components/schemas/ShiftTableResponse"
     }
-    assert (
-        "shift_table" in new["requestBody"]["content"]["application/json"]["examples"]["eight_speed_automatic"]["value"]
-    )
+    example = new["requestBody"]["content"]["application/json"]["examples"]["eight_speed_automatic"]
+    assert example == {"$ref": "#/components/examples/eight_speed_automatic"}
+    assert "shift_table" in spec["components"]["examples"]["eight_speed_automatic"]["value"]
     assert old.get("deprecated") is True and "deprecated" not in new
     assert "/api/v1/shift-table" in old["description"]

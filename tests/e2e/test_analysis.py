@@ -108,7 +108,7 @@ def test_analysis_of_the_paper_example(page: Page, tmp_path: Path) -> None:
     lines = csv.read_text(encoding="utf-8").splitlines()
     header = lines[0].split(",")
     assert header[0] == "Frequency (Hz)" and len(header) == 10, header
-    assert "T_engine → n_engine (dB)" in header
+    assert "T_engine → n_engine (dB re 1 (rad/s)/(N·m))" in header  # the unit of dB (issue 18)
     assert len(lines) > 10 and len(lines[1].split(",")) == 10
     with page.expect_download() as download:
         page.get_by_role("button", name="CSV of Step response to T_engine").click()
@@ -153,6 +153,7 @@ def test_shift_of_the_eight_speed(page: Page) -> None:
     expect(shift.locator("canvas")).to_have_count(1)
     assert curves(shift) > 1
     page.get_by_role("button", name="Full height").click()
+    page.get_by_test_id("shift-events").scroll_into_view_if_needed()  # below the modes per gear
     expect(page.get_by_test_id("shift-events")).to_be_in_viewport()
     screenshot(page, "analysis-shift-1920x1080.png")
     page.set_viewport_size({"width": 1280, "height": 720})
@@ -168,6 +169,9 @@ PRESETS = [
     "eight_speed_automatic",
     "ten_speed_automatic",
     "ths_ii_power_split",
+    "eight_speed_drivetrain",
+    "ten_speed_drivetrain",
+    "ths_ii_drivetrain",
 ]
 
 

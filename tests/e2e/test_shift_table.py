@@ -1,6 +1,7 @@
 """The Shift table tab: the 8-speed's gears with their ratios (POST /api/v1/shift-table), ticking a
-shift element, "Find all gears" (every combination of the 5 clutches), applying a gear to the
-drawing (its clutches' engaged flags, the model computed) and undoing it."""
+shift element in edit mode ("Edit table"; outside it a click on a cell applies the row like the rest of
+the row), "Find all gears" (every combination of the 5 clutches), applying a gear to the drawing (its
+clutches' engaged flags, the model computed) and undoing it."""
 
 from __future__ import annotations
 
@@ -43,6 +44,15 @@ def cell(table: Locator, gear: str, column: str) -> Locator:
     return row(table, gear).locator(f'td[data-col="{column}"]')
 
 
+def element_cell(table: Locator, gear: str, element: str) -> Locator:
+    """The cell of a shift element in a gear's row (a dot outside edit mode)."""
+    return row(table, gear).locator(f'td.gs-shift__cell[data-element="{element}"]')
+
+
+def edit_button(page: Page) -> Locator:
+    return page.get_by_role("button", name="Edit table", exact=True)
+
+
 def screenshot(page: Page, name: str) -> None:
     ed.ARTIFACTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(ed.ARTIFACTS / name))
@@ -60,14 +70,14 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     expect(table.locator("tbody tr")).to_have_count(len(RATIOS))
     expect(page.get_by_role("combobox", name="Input shaft")).to_have_value("input")
     expect(page.get_by_role("combobox", name="Output shaft")).to_have_value("output")
-    # the columns are the shift elements, the cells filled dots where engaged
-    expect(table.get_by_role("button", name="brake_A engaged in 1", exact=True)).to_have_attribute(
-        "aria-pressed", "true"
-    )
-    expect(table.get_by_role("button", name="clutch_D engaged in 1", exact=True)).to_have_attribute(
-        "aria-pressed", "false"
-    )
-    expect(table.get_by_role("button", name="brake_A engaged in 1", exact=True)).to_have_text("●")
+    # the columns are the shift elements, the cells filled dots where engaged; not buttons outside edit mode
+    expect(edit_button(page)).to_have_attribute("aria-pressed", "false")
+    expect(table).to_have_attribute("data-editing", "false")
+    expect(element_cell(table, "1", "brake_A")).to_have_text("●")
+    expect(element_cell(table, "1", "clutch_D")).to_have_text("○")
+    expect(table.locator("td.gs-shift__cell button")).to_have_count(0)
+    expect(table.get_by_role("textbox")).to_have_count(0)
+    expect(table.get_by_role("button", name=re.compile(r"^Delete gear "))).to_have_count(0)
     # the drawing's engagement is 1st gear
     expect(row(table, "1")).to_have_attribute("aria-current", "true")
 
@@ -81,16 +91,34 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     expect(page.get_by_test_id("shift-table-stale")).to_have_count(0)
     screenshot(page, "shift_table_1280x720.png")
 
-    # ticking a cell changes the table (saved in the document), and the analysis is stale
+    # in edit mode (Edit table, pressed) the cells are buttons: ticking one changes the table (saved in
+    # the document), and the analysis is stale
+    edit_button(page).click()
+    expect(edit_button(page)).to_have_attribute("aria-pressed", "true")
+    expect(table).to_have_attribute("data-editing", "true")
+    expect(page.get_by_test_id("shift-table-editing")).to_contain_text("Editing the table")
+    expect(table.get_by_role("button", name="brake_A engaged in 1", exact=True)).to_have_attribute(
+        "aria-pressed", "true"
+    )
+    expect(table.get_by_role("button", name="brake_A engaged in 1", exact=True)).to_have_text("●")
     tick = table.get_by_role("button", name="clutch_D engaged in 1", exact=True)
+    expect(tick).to_have_attribute("aria-pressed", "false")
     tick.click()
     expect(tick).to_have_attribute("aria-pressed", "true")
     expect(tick).to_have_text("●")
     assert ed.autosaved(page)["shift_table"]["modes"][0]["engaged"] == ["brake_A", "brake_B", "clutch_C", "clutch_D"]
     expect(page.get_by_test_id("shift-table-stale")).to_contain_text("The table changed")
-    tick.click()
+    # by keyboard too: Space on the focused cell
+    tick.focus()
+    page.keyboard.press("Space")
     expect(tick).to_have_attribute("aria-pressed", "false")
     assert ed.autosaved(page)["shift_table"]["modes"][0]["engaged"] == ["brake_A", "brake_B", "clutch_C"]
+    # the drawing was not touched by the edits: still in 1st gear
+    assert engaged(page) == ["brake_A", "brake_B", "clutch_C"]
+    edit_button(page).click()
+    expect(edit_button(page)).to_have_attribute("aria-pressed", "false")
+    expect(page.get_by_test_id("shift-table-editing")).to_have_count(0)
+    expect(table.locator("td.gs-shift__cell button")).to_have_count(0)
 
     # every combination of the five clutches
     page.get_by_role("button", name="Find all gears", exact=True).click()
@@ -125,6 +153,47 @@ def test_shift_table_of_the_eight_speed(page: Page) -> None:
     screenshot(page, "shift_table_1920x1080.png")
 
 
+def test_a_click_on_a_cell_applies_its_row_and_edits_only_in_edit_mode(page: Page) -> None:
+    """Issue 18: a click on a ●/○ cell used to edit a published table while the rest of the row applied it."""
+    page.set_viewport_size({"width": 1280, "height": 720})
+    ed.load_preset(page, "eight_speed_automatic")
+    page.get_by_role("tab", name="Shift table").click()
+    table = shift_table(page)
+    expect(cell(table, "3", "ratio")).to_have_text(RATIOS["3"])  # analyzed by itself
+    published = ed.autosaved(page)["shift_table"]
+
+    # outside edit mode a click on an open cell of 3rd gear applies 3rd gear, the table unchanged
+    element_cell(table, "3", "brake_A").click()
+    expect(row(table, "3")).to_have_attribute("aria-current", "true")
+    assert engaged(page) == ["brake_B", "clutch_C", "clutch_E"]
+    expect(page.get_by_test_id("shift-model-status")).to_contain_text(
+        "The model of the drawing is computed", timeout=60_000
+    )
+    assert ed.autosaved(page)["shift_table"] == published
+    expect(element_cell(table, "3", "brake_A")).to_have_text("○")
+    # an engaged cell the same way (5th gear)
+    element_cell(table, "5", "clutch_C").click()
+    expect(row(table, "5")).to_have_attribute("aria-current", "true")
+    assert ed.autosaved(page)["shift_table"] == published
+    expect(page.get_by_test_id("shift-table-stale")).to_have_count(0)
+
+    # in edit mode a cell edits the gear and does not apply it; the rest of a row still applies it
+    edit_button(page).click()
+    table.get_by_role("button", name="brake_A engaged in 3", exact=True).click()
+    expect(table.get_by_role("button", name="brake_A engaged in 3", exact=True)).to_have_attribute(
+        "aria-pressed", "true"
+    )
+    modes = ed.autosaved(page)["shift_table"]["modes"]
+    assert modes[2] == {"name": "3", "engaged": ["brake_A", "brake_B", "clutch_C", "clutch_E"]}
+    expect(row(table, "5")).to_have_attribute("aria-current", "true")  # the drawing stays in 5th
+    screenshot(page, "shift_table_edit_mode_1280x720.png")
+    page.get_by_role("button", name="Undo", exact=True).click()
+    assert ed.autosaved(page)["shift_table"] == published
+    cell(table, "2", "ratio").click()
+    expect(row(table, "2")).to_have_attribute("aria-current", "true")
+    assert ed.autosaved(page)["shift_table"] == published
+
+
 def test_shift_table_edits_and_problems(page: Page) -> None:
     page.set_viewport_size({"width": 1280, "height": 720})
     ed.load_preset(page, "eight_speed_automatic")
@@ -132,9 +201,10 @@ def test_shift_table_edits_and_problems(page: Page) -> None:
     table = shift_table(page)
     expect(table.locator("tbody tr")).to_have_count(9)
 
-    # a new gear, named uniquely
+    # a new gear, named uniquely (Add gear turns edit mode on: its cells are to be ticked)
     page.get_by_role("button", name="Add gear", exact=True).click()
     expect(row(table, "9")).to_have_count(1)
+    expect(edit_button(page)).to_have_attribute("aria-pressed", "true")
     name = table.get_by_role("textbox", name="Name of gear 9", exact=True)
     name.fill("R")
     expect(name).to_have_attribute("aria-invalid", "true")

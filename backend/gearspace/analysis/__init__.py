@@ -26,27 +26,36 @@ from __future__ import annotations
 from .diagnostics import mode_warnings, time_grid_warnings
 from .eigen import Mode, VibrationMode
 from .frequency import FrequencyResponse, Pair, frequency_response
+from .gear_modes import GearMode, GearModes, GearModesAnalysis, gear_modes
 from .linear import AnalysisError, LinearModel, dc_gains, linear_model, modes
 from .shift import ShiftSimulation, simulate_shift
-from .time import Signal, TimeResponse, default_horizon, time_response
+from .slip import SlipShiftSimulation, simulate_slip_shift
+from .time import Signal, TimeResponse, default_horizon, points_to_draw, time_response
 
 __all__ = [
     "AnalysisError",
     "FrequencyResponse",
+    "GearMode",
+    "GearModes",
+    "GearModesAnalysis",
     "LinearModel",
     "Mode",
     "Pair",
     "ShiftSimulation",
     "Signal",
+    "SlipShiftSimulation",
     "TimeResponse",
     "VibrationMode",
     "dc_gains",
     "default_horizon",
     "frequency_response",
+    "gear_modes",
     "linear_model",
     "mode_warnings",
     "modes",
+    "points_to_draw",
     "simulate_shift",
+    "simulate_slip_shift",
     "time_grid_warnings",
     "time_response",
 ]

@@ -103,6 +103,56 @@ def eigenvalue_tolerance(eigenvalues: NDArray[np.complex128] | Sequence[complex]
     return 1e-9 * max(scale, 1.0)
 
 
+RIGID, REAL, OSCILLATING, CONJUGATE = 0, 1, 2, 3  # the codes of classify_eigenvalues
+
+
+def classify_eigenvalues(
+    eigenvalues: NDArray[np.complex128],
+) -> tuple[NDArray[np.int8], NDArray[np.complex128], NDArray[np.intp]]:
+    """Classify the eigenvalues of one matrix A or of a stack of them, as the modes are listed.
+
+    Per row (one matrix's eigenvalues), with ``tol`` = :func:`eigenvalue_tolerance` of the row: |lambda| <= tol is
+    a rigid mode (lambda set to exactly 0); else |Im lambda| <= tol a real one (Im set to 0); else Im < 0 the
+    conjugate of a pair (not listed); else an oscillating pair (Re set to 0 when |Re| <= tol: undamped). The
+    listed modes are ordered rigid first, then real and oscillating by |lambda|, ties in the order of the
+    eigenvalues. :func:`vibration_modes` lists the modes of one A by this; ``gearspace.study`` of many at once.
+
+    Parameters
+    ----------
+    eigenvalues : ndarray of complex, shape (k,) or (n, k)
+        The eigenvalues of one matrix, or of n matrices (``numpy.linalg.eig`` of a stack).
+
+    Returns
+    -------
+    codes : ndarray of int8, the shape of ``eigenvalues``
+        :data:`RIGID`, :data:`REAL`, :data:`OSCILLATING` or :data:`CONJUGATE` (not listed), per eigenvalue.
+    values : ndarray of complex
+        The eigenvalues as listed (rigid exactly 0, real exactly real, undamped exactly imaginary).
+    order : ndarray of intp
+        Per row, the indices of the eigenvalues in the order of the list, the conjugates last.
+    """
+    lam = np.asarray(eigenvalues, dtype=complex)
+    if lam.shape[-1] == 0:
+        return np.zeros(lam.shape, dtype=np.int8), lam.copy(), np.zeros(lam.shape, dtype=np.intp)
+    modulus = np.abs(lam)
+    tol = 1e-9 * np.maximum(np.max(modulus, axis=-1, keepdims=True), 1.0)
+    rigid = modulus <= tol
+    real = ~rigid & (np.abs(lam.imag) <= tol)
+    conjugate = ~rigid & ~real & (lam.imag < 0)
+    codes = np.full(lam.shape, OSCILLATING, dtype=np.int8)
+    codes[real] = REAL
+    codes[conjugate] = CONJUGATE
+    codes[rigid] = RIGID
+    re = np.where(rigid | ((codes == OSCILLATING) & (np.abs(lam.real) <= tol)), 0.0, lam.real)
+    im = np.where(rigid | real, 0.0, lam.imag)
+    values = np.empty(lam.shape, dtype=complex)
+    values.real, values.imag = re, im
+    group = np.where(rigid, 0, np.where(conjugate, 2, 1))
+    index = np.broadcast_to(np.arange(lam.shape[-1]), lam.shape)
+    order = np.lexsort((index, np.abs(values), group), axis=-1)
+    return codes, values, np.asarray(order, dtype=np.intp)
+
+
 def vibration_modes(
     eigenvalues: NDArray[np.complex128],
     vectors: NDArray[np.complex128],
@@ -133,24 +183,9 @@ def vibration_modes(
     """
     if len(eigenvalues) == 0:
         return ()
-    tol = eigenvalue_tolerance(eigenvalues)
-    found: list[tuple[VibrationModeKind, complex, int]] = []
-    for k, lam in enumerate(eigenvalues):
-        lam = complex(lam)
-        if abs(lam) <= tol:
-            kind: VibrationModeKind = "rigid"
-            lam = 0j
-        elif abs(lam.imag) <= tol:
-            kind, lam = "real", complex(lam.real, 0.0)
-        elif lam.imag < 0:
-            continue  # the conjugate of a pair listed with Im > 0
-        else:
-            kind = "oscillating"
-            if abs(lam.real) <= tol:
-                lam = complex(0.0, lam.imag)  # undamped: exactly, not a rounding error's sign
-        found.append((kind, lam, k))
-    order = {"rigid": 0, "real": 1, "oscillating": 1}
-    found.sort(key=lambda m: (order[m[0]], abs(m[1])))
+    codes, values, order = classify_eigenvalues(np.asarray(eigenvalues)[None, :])
+    names: tuple[VibrationModeKind, ...] = ("rigid", "real", "oscillating")
+    found = [(names[codes[0, k]], complex(values[0, k]), int(k)) for k in order[0] if codes[0, k] != CONJUGATE]
     shapes = J_x @ vectors[:, [k for _, _, k in found]]  # x = J_x v, every mode at once
     kinds = np.array(state_kinds)
     return tuple(_mode(states, kinds, kind, lam, shapes[:, i], i < shaped) for i, (kind, lam, _) in enumerate(found))

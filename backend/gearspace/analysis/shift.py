@@ -66,6 +66,7 @@ class ShiftSimulation:
             "states": {k: finite_floats(v) for k, v in self.states.items()},
             "segments": self.segments,
             "events": self.events,
+            "slip": None,  # a slip-phase shift's own results (SlipShiftSimulation)
         }
 
 

@@ -197,6 +197,33 @@ def default_horizon(linear: LinearModel, points: int = DEFAULT_POINTS) -> float:
     return float(np.clip(horizon, 1e-3, 1e3))
 
 
+def points_to_draw(linear: LinearModel, t_end: float, least: int = DEFAULT_POINTS, most: int = 10_000) -> int:
+    """Choose the samples of a response over ``t_end`` when none are given: enough to draw the fastest mode.
+
+    :data:`SAMPLES_PER_PERIOD` per period of the fastest oscillating mode, within ``least`` and ``most``: a
+    drivetrain's shuffle (a few Hz) seen over seconds also shows its propeller-shaft mode (150 Hz) as a curve.
+    Past ``most`` the response still has ``most`` samples (and the answer warns ``coarse_time_grid``).
+
+    Parameters
+    ----------
+    linear : LinearModel
+    t_end : float
+        The horizon (s).
+    least, most : int
+        The bounds of the answer.
+
+    Returns
+    -------
+    int
+        The number of samples, ``t = 0`` and ``t_end`` included.
+    """
+    fastest = max((m.frequency_hz for m in linear.modes() if m.kind == "oscillating"), default=0.0)
+    if not (fastest > 0 and np.isfinite(t_end) and t_end > 0):
+        return least
+    needed = float(np.ceil(SAMPLES_PER_PERIOD * fastest * t_end)) + 1
+    return int(min(max(needed, least), most))
+
+
 def check_grid(t_end: float, points: int) -> None:
     """Refuse a horizon or a number of samples out of bounds (:class:`AnalysisError`)."""
     if not (0 < t_end <= MAX_T_END) or not np.isfinite(t_end):

@@ -14,19 +14,24 @@ from gearspace.analysis import (
     AnalysisError,
     FrequencyResponse,
     LinearModel,
+    ShiftSimulation,
     Signal,
+    SlipShiftSimulation,
     TimeResponse,
     frequency_response,
+    gear_modes,
     linear_model,
     mode_warnings,
+    points_to_draw,
     simulate_shift,
+    simulate_slip_shift,
     time_grid_warnings,
     time_response,
 )
 from gearspace.core import Diagnostic, build_model, load
 from gearspace.core.model import Source
 
-PARTS = ("modes", "frequency_response", "time_response", "shift")
+PARTS = ("modes", "frequency_response", "time_response", "shift", "gears")
 # The request's defaults where they differ from the library's (docs/dynamics.md).
 FREQUENCY_POINTS = 500
 TIME_POINTS = 1000
@@ -47,7 +52,11 @@ def analyze_request(document: Source, options: Mapping[str, Any]) -> dict[str, A
         - ``frequency_response``: ``{"pairs": [{"input", "output"}], "points", "f_min_hz", "f_max_hz"}``.
         - ``time_response``: ``{"kind": "step" | "impulse" | "simulation", "input", "inputs": {id: signal},
           "t_end", "points", "initial_state": {state id: value}, "states": bool}``.
-        - ``shift``: ``{"sequence": [{"time", "mode" | "engaged"}], "inputs", "t_end", "points", "initial_state"}``.
+        - ``shift``: ``{"sequence": [{"time", "mode" | "engaged"}], "inputs", "t_end", "points", "initial_state"}``,
+          or ``{"slip": {"from", "to", "start", "clutch_torque", ...}, ...}`` instead of the sequence (a shift with
+          its slip phase, :func:`gearspace.analysis.simulate_slip_shift`).
+        - ``gears``: ``{"gears": [names], "damper": flexible shaft id}`` (both optional): the modes per gear of the
+          shift table (:func:`gearspace.analysis.gear_modes`).
 
         A part that is absent or None is not computed.
 
@@ -55,7 +64,7 @@ def analyze_request(document: Source, options: Mapping[str, Any]) -> dict[str, A
     -------
     dict
         ``states``, ``coordinates``, ``inputs``, ``outputs``, ``modes``, ``frequency_response``,
-        ``time_response``, ``shift`` (None where not asked for) and ``warnings``.
+        ``time_response``, ``shift``, ``gears`` (None where not asked for) and ``warnings``.
 
     Raises
     ------
@@ -94,6 +103,7 @@ def analyze_request(document: Source, options: Mapping[str, Any]) -> dict[str, A
         "frequency_response": None,
         "time_response": None,
         "shift": None,
+        "gears": None,
     }
     if frequency_part is not None:
         out["frequency_response"] = _frequency_response(linear, frequency_part).to_dict()
@@ -102,19 +112,53 @@ def analyze_request(document: Source, options: Mapping[str, Any]) -> dict[str, A
         warnings += time_grid_warnings(linear, response.t, "the time response")
         out["time_response"] = response.to_dict()
     if shift_part is not None:
-        t_end = shift_part.get("t_end")
-        simulation = simulate_shift(
-            linear,
-            list(shift_part.get("sequence") or []),
-            float(t_end) if t_end is not None else None,
-            inputs=_signals(shift_part.get("inputs")),
-            points=int(shift_part.get("points") or SHIFT_POINTS),
-            initial_state=shift_part.get("initial_state"),
-        )
+        simulation = _shift(linear, shift_part)
+        if isinstance(simulation, SlipShiftSimulation):
+            warnings += simulation.warnings
         warnings += time_grid_warnings(linear, simulation.t, "the shift")
         out["shift"] = simulation.to_dict()
+    gears_part = _part(options, "gears")
+    if gears_part is not None:
+        names = gears_part.get("gears")
+        out["gears"] = gear_modes(
+            model.topology, None if names is None else [str(n) for n in names], damper=gears_part.get("damper")
+        ).to_dict()
     out["warnings"] = [d.to_dict() for d in [*model.warnings, *warnings]]
     return out
+
+
+def _shift(linear: LinearModel, part: Mapping[str, Any]) -> ShiftSimulation:
+    """The shift part: a sequence of instant engagements, or a shift with its slip phase (one of the two)."""
+    sequence, slip = part.get("sequence"), part.get("slip")
+    if (sequence is None) == (slip is None):
+        raise AnalysisError(
+            "A shift is either a 'sequence' of gears engaged at once or a 'slip' (a shift with its slip phase): "
+            + ("not both." if slip is not None else "give one.")
+        )
+    t_end = part.get("t_end")
+    common: dict[str, Any] = {
+        "inputs": _signals(part.get("inputs")),
+        "points": _points(linear, part, SHIFT_POINTS),
+        "initial_state": part.get("initial_state"),
+    }
+    horizon = float(t_end) if t_end is not None else None
+    if slip is not None:
+        if not isinstance(slip, Mapping):
+            raise AnalysisError("The slip of a shift is an object: from, to, start, clutch_torque, ...")
+        return simulate_slip_shift(linear, slip, horizon, **common)
+    if not isinstance(sequence, list):
+        raise AnalysisError("The sequence of a shift is a list of {time, mode | engaged}.")
+    return simulate_shift(linear, sequence, horizon, **common)
+
+
+def _points(linear: LinearModel, part: Mapping[str, Any], least: int) -> int:
+    """The samples a time part asks for; if none, enough to draw the fastest mode over its t_end (points_to_draw)."""
+    if part.get("points"):
+        return int(part["points"])
+    t_end = part.get("t_end")
+    if isinstance(t_end, (int, float)) and not isinstance(t_end, bool):
+        return points_to_draw(linear, float(t_end), least=least)
+    return least
 
 
 def _part(options: Mapping[str, Any], name: str) -> Mapping[str, Any] | None:
@@ -147,7 +191,7 @@ def _time_response(linear: LinearModel, part: Mapping[str, Any]) -> TimeResponse
         input=part.get("input"),
         inputs=_signals(part.get("inputs")),
         t_end=part.get("t_end"),
-        points=int(part.get("points") or TIME_POINTS),
+        points=_points(linear, part, TIME_POINTS),
         initial_state=part.get("initial_state"),
         states=bool(part.get("states", False)),
     )

@@ -283,7 +283,13 @@ class TimeResponseIn(_Strict):
         allow_inf_nan=False,
         description="s; default: 6 time constants / 10 periods of the slowest mode",
     )
-    points: int = Field(1000, ge=2, le=20000)
+    points: int | None = Field(
+        None,
+        ge=2,
+        le=20000,
+        description="samples, t = 0 and t_end included; default: 10 per period of the fastest mode over t_end, "
+        "1,000 to 10,000 (1,000 without t_end)",
+    )
     initial_state: dict[str, float] | None = Field(None, description="state id -> value (default: rest)")
     states: bool = Field(False, description="also every state x = J_x q")
 
@@ -294,14 +300,103 @@ class SwitchIn(_Strict):
     engaged: list[str] | None = Field(None, max_length=64, description="or the clutches engaged")
 
 
+# A slip-phase shift's clutch torque: a magnitude (N m) over the time since the shift starts (docs/dynamics.md). The
+# bounds (torques >= 0, times > 0, a table increasing in time) are checked by the library, whose messages name the
+# element.
+class ConstantTorque(_Strict):
+    kind: Literal["constant"]
+    value: float = Field(allow_inf_nan=False, description="N·m, at least 0")
+
+
+class RampTorque(_Strict):
+    kind: Literal["ramp"]
+    initial: float = Field(0.0, allow_inf_nan=False, description="N·m at the shift's start, at least 0")
+    final: float = Field(allow_inf_nan=False, description="N·m after `duration`, held; at least 0")
+    duration: float = Field(allow_inf_nan=False, description="s, more than 0")
+
+
+class TableTorque(_Strict):
+    kind: Literal["table"]
+    points: list[tuple[float, float]] = Field(
+        min_length=1,
+        max_length=20000,
+        description="[s since the start, N·m]: increasing in time, torques at least 0; linear between, held outside",
+    )
+
+
+class FillTorque(_Strict):
+    kind: Literal["fill"]
+    max: float = Field(allow_inf_nan=False, description="N·m, at least 0")
+    delay: float = Field(0.0, allow_inf_nan=False, description="s after the start before the torque rises")
+    time_constant: float = Field(allow_inf_nan=False, description="s, more than 0: max (1 - exp(-(t - delay)/tau))")
+
+
+ClutchTorque = Annotated[ConstantTorque | RampTorque | TableTorque | FillTorque, Field(discriminator="kind")]
+
+
+class SlipIn(_Strict):
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    from_: str | list[str] = Field(
+        alias="from", description="the gear shifted from: a name of the shift table, or the clutches engaged"
+    )
+    to: str | list[str] | None = Field(
+        None, description="the gear shifted to (name or clutches); optional when `oncoming` is given"
+    )
+    oncoming: str | None = Field(
+        None, max_length=64, description="the element that slips and locks (default: the one `to` adds)"
+    )
+    offgoing: str | None = Field(
+        None, max_length=64, description="the element released at `start` (default: the one `to` drops)"
+    )
+    start: float = Field(allow_inf_nan=False, description="s, more than 0: the shift starts")
+    clutch_torque: ClutchTorque = Field(description="the on-coming element's torque magnitude, against its slip")
+    output: str | None = Field(
+        None,
+        max_length=64,
+        description="the output torque: a flexible shaft or torsion sensor (k phi + d phi'), or a rigid shaft (the "
+        "torque the gears and clutches apply to it); default the shift table's output",
+    )
+    engine: str | None = Field(
+        None, max_length=64, description="the engine speed's rigid shaft or speed sensor; default the table's input"
+    )
+    uniform_start: bool = Field(
+        True,
+        description="start turning as one body at the initial_state's speeds, accelerating uniformly under the inputs "
+        "(no vibration before the shift); false: the initial_state as given, the rest at rest",
+    )
+
+
 class ShiftIn(_Strict):
-    sequence: list[SwitchIn] = Field(min_length=1, max_length=64)
+    sequence: list[SwitchIn] | None = Field(
+        None, min_length=1, max_length=64, description="instant engagements (or `slip`, not both)"
+    )
+    slip: SlipIn | None = Field(
+        None, description="a shift with its slip phase: release, slip with a clutch torque, lock (or `sequence`)"
+    )
     inputs: dict[str, Signal] | None = Field(
         None, description="a signal per input id (torque inputs, slipping clutches)"
     )
     t_end: float | None = Field(None, gt=0, le=1e6, allow_inf_nan=False)
-    points: int = Field(1500, ge=2, le=20000)
+    points: int | None = Field(
+        None,
+        ge=2,
+        le=20000,
+        description="samples; default: 10 per period of the fastest mode over t_end, 1,500 to 10,000 (1,500 "
+        "without t_end)",
+    )
     initial_state: dict[str, float] | None = None
+
+
+class GearsIn(_Strict):
+    gears: list[str] | None = Field(
+        None, max_length=64, description="names of the shift table's gears (default: every gear, in its order)"
+    )
+    damper: str | None = Field(
+        None,
+        max_length=64,
+        description="the flexible shaft whose mode is the damper mode (default: the first one with an end on the "
+        "shift table's input shaft)",
+    )
 
 
 class AnalysisRequest(_Strict):
@@ -310,6 +405,7 @@ class AnalysisRequest(_Strict):
     frequency_response: FrequencyResponseIn | None = None
     time_response: TimeResponseIn | None = None
     shift: ShiftIn | None = None
+    gears: GearsIn | None = Field(None, description="the modes in each gear of the document's shift table")
 
 
 class Complex(BaseModel):
@@ -373,12 +469,97 @@ class EventOut(BaseModel):
     kinetic_energy_after_j: float
 
 
+class OutputTorqueOut(BaseModel):
+    before_nm: float | None = Field(description="just before the shift starts")
+    at_start_after_nm: float | None = Field(description="just after the release")
+    min_nm: float | None = Field(description="the least from the start on (the torque hole)")
+    max_nm: float | None = Field(description="the most from the start on")
+    at_lock_before_nm: float | None
+    at_lock_after_nm: float | None
+    max_rate_nm_s: float | None = Field(description="the largest |dT/dt| between samples from the start on (jerk)")
+
+
+class EnergyBalanceOut(BaseModel):
+    initial_j: float = Field(description="stored at 0: 1/2 sum J w^2 + 1/2 sum k phi^2")
+    final_j: float = Field(description="stored at the end")
+    input_work_j: dict[str, float] = Field(description="work of each input (torque inputs, other open clutches)")
+    damping_j: float = Field(description="taken by the dampers")
+    clutch_j: float = Field(description="dissipated by the slipping elements")
+    engagement_j: float = Field(description="kinetic energy lost at the switches (~0)")
+    residual_j: float = Field(description="initial + work - final - damping - clutch - engagement")
+    relative_residual: float = Field(description="|residual| / the largest term")
+
+
+class SlipOut(BaseModel):
+    from_: str | None = Field(alias="from", description="the gear's name (null: given as clutches)")
+    to: str | None
+    from_engaged: list[str]
+    to_engaged: list[str]
+    oncoming: str
+    offgoing: str | None
+    start: float = Field(description="s")
+    locked: bool
+    lock_time: float | None = Field(description="s: the slip speed's zero on the exact solution; null: not locked")
+    time_to_lock: float | None = Field(description="s: lock_time - start")
+    slip_direction: int = Field(description="sign of the slip at the start (+1, -1; 0: in step, locked at once)")
+    output: str
+    engine: str
+    clutch_torque_nm: list[float | None] = Field(description="the prescribed magnitude T_c (0 before the start)")
+    element_torque_nm: list[float | None] = Field(
+        description="the on-coming element's torque on its shaft a (slipping: -T_c sign; locked: its reaction)"
+    )
+    offgoing_torque_nm: list[float | None] = Field(description="the same for the off-going element")
+    slip_speed_rad_s: list[float | None] = Field(description="w_a - w_b of the on-coming element")
+    output_torque_nm: list[float | None]
+    engine_speed_rad_s: list[float | None]
+    clutch_power_w: list[float | None] = Field(description="T_c |slip| while slipping")
+    clutch_energy_j: list[float | None] = Field(description="its integral from 0")
+    input_torques_nm: dict[str, list[float | None]] = Field(description="the torque inputs' signals")
+    dissipated_energy_j: float
+    lock_energy_jump_j: float | None = Field(description="kinetic energy lost at the lock (~0)")
+    output_torque: OutputTorqueOut
+    energy_balance: EnergyBalanceOut
+
+
 class ShiftOut(BaseModel):
     t: list[float] = Field(description="s; each switch time twice: before and after")
     outputs: dict[str, list[float | None]]
     states: dict[str, list[float | None]] = Field(description="every shaft speed and torsion")
     segments: list[SegmentOut]
     events: list[EventOut]
+    slip: SlipOut | None = Field(None, description="a slip-phase shift's own results (null for a sequence)")
+
+
+class StrainEnergyOut(BaseModel):
+    shaft: str = Field(description="a flexible shaft")
+    share: float = Field(description="its share of the mode's strain energy k |dphi|^2 (the shares sum to 1)")
+
+
+class GearModeOut(BaseModel):
+    eigenvalue: Complex
+    frequency_hz: float = Field(description="|lambda| / 2 pi: the undamped natural frequency")
+    damped_frequency_hz: float = Field(description="|Im lambda| / 2 pi")
+    damping_ratio: float | None = Field(description="-Re lambda / |lambda|")
+    dominant: list[str] = Field(description="the states that move most (speeds, then torsions)")
+    spring: str | None = Field(description="the flexible shaft storing the largest share of the strain energy")
+    strain_energy: list[StrainEnergyOut] = Field(description="the largest shares (at most 4, each at least 1 %)")
+
+
+class GearModesOut(BaseModel):
+    gear: str = Field(description="the gear's name in the shift table")
+    engaged: list[str]
+    status: Literal["gear", "locked", "neutral", "multi_dof"]
+    ratio: float | None = Field(description="input / output speed of the shift table; null unless status is gear")
+    ratio_exact: str | None = Field(description="the same as an exact rational")
+    modes: list[GearModeOut] = Field(description="the oscillating modes of the gear's model, lowest first")
+    real_modes: int = Field(description="modes that do not oscillate: real (first-order, overdamped)")
+    rigid_modes: int = Field(description="rigid-body modes (lambda = 0)")
+    shuffle: int | None = Field(description="index in modes of the shuffle: the lowest oscillating mode")
+    damper: str | None = Field(description="the flexible shaft taken as the damper")
+    damper_mode: int | None = Field(
+        description="index in modes of the damper mode: of the other oscillating modes, the one storing the largest "
+        "share of its strain energy in the damper"
+    )
 
 
 class AnalysisResponse(BaseModel):
@@ -390,6 +571,7 @@ class AnalysisResponse(BaseModel):
     frequency_response: FrequencyResponseOut | None
     time_response: TimeResponseOut | None
     shift: ShiftOut | None
+    gears: list[GearModesOut] | None = Field(description="the modes per gear of the shift table")
     warnings: list[DiagnosticOut]
 
 

@@ -91,8 +91,12 @@ def error_responses(*codes: ErrorCode) -> dict[int | str, dict[str, Any]]:
 
 
 def analysis_examples(presets: Presets) -> dict[str, Any]:
-    """The examples of POST /api/v1/analysis: the paper's example and an upshift of the 8-speed."""
+    """The examples of POST /api/v1/analysis: the paper's example, 8-speed upshifts, modes per gear."""
     return {
+        "eight_speed_drivetrain_gears": {
+            "summary": "The 8-speed in its car: the modes in every gear (the shuffle falls with the ratio)",
+            "value": {"topology": presets.documents.get("eight_speed_drivetrain", {}), "modes": False, "gears": {}},
+        },
         "paper_fig3": {
             "summary": "The paper's example: modes, Bode of the engine torque to the wheel speeds, a step",
             "value": {
@@ -100,6 +104,27 @@ def analysis_examples(presets: Presets) -> dict[str, Any]:
                 "modes": True,
                 "frequency_response": {"pairs": [{"input": "T_engine", "output": "n_wheel_L"}], "points": 500},
                 "time_response": {"kind": "step", "input": "T_engine", "t_end": 10, "points": 1000},
+            },
+        },
+        "eight_speed_drivetrain_slip_shift": {
+            "summary": "The 8-speed in its car: 1st to 2nd with its slip phase, clutch E's torque ramped 50 to 300 N m",
+            "value": {
+                "topology": presets.documents.get("eight_speed_drivetrain", {}),
+                "modes": False,
+                "shift": {
+                    "slip": {
+                        "from": "1",
+                        "to": "2",
+                        "start": 0.5,
+                        "clutch_torque": {"kind": "ramp", "initial": 50, "final": 300, "duration": 0.2},
+                        "output": "prop_shaft",
+                        "engine": "engine",
+                    },
+                    "inputs": {"T_engine": {"kind": "constant", "value": 150}},
+                    "initial_state": {"engine": 200},
+                    "t_end": 2.0,
+                    "points": 2000,
+                },
             },
         },
         "eight_speed_shift": {
@@ -143,9 +168,16 @@ def install_openapi(app: FastAPI, presets: Presets) -> None:
 
 
 def add_body_examples(spec: dict[str, Any], presets: Presets) -> None:
-    """The presets as examples of every topology body, two analyses as examples of the analysis request."""
+    """The presets as examples of every topology body, a few analyses as examples of the analysis request.
+
+    Each preset is written once, in ``components/examples``, and every topology body refers to it (``$ref``): written
+    out in each of the seven bodies, the presets made the spec seven times larger.
+    """
+    spec.setdefault("components", {})["examples"] = {
+        name: {"summary": str(doc.get("name", name)), "value": doc} for name, doc in presets.documents.items()
+    }
     examples = {
-        json.dumps(TOPOLOGY): {name: {"value": doc} for name, doc in presets.documents.items()},
+        json.dumps(TOPOLOGY): {name: {"$ref": f"#/components/examples/{name}"} for name in presets.documents},
         json.dumps(ANALYSIS_REQUEST): analysis_examples(presets),
     }
     for operations in spec.get("paths", {}).values():

@@ -37,15 +37,65 @@ def value_warnings(topology: Topology, values: Mapping[str, sympy.Rational | Non
             out.append(
                 warning(
                     Code.PLANETARY_TEETH_MISMATCH,
-                    f"The planetary set '{c.id}' has z_S = {z_s}, z_R = {z_r}, z_P = {z_p}, but a simple "
-                    f"planetary set needs z_R = z_S + 2 z_P = {z_s + 2 * z_p} for the planets to fit (unless its "
-                    "gears are profile-shifted, as some production sets are). The model uses the numbers as given "
-                    "(the planets' teeth do not change the ratios).",
+                    teeth_mismatch_message(c.id, int(z_s), int(z_r), int(z_p)),
                     [c.id],
                     pointer("components", index),
                 )
             )
     return out
+
+
+# The largest |z_R - (z_S + 2 z_P)| that profile-shifted gears take up. The planet's centre distance is
+# m (z_S + z_P) / 2 + y_1 m to the sun and m (z_R - z_P) / 2 + y_2 m to the ring (y_1, y_2: the centre
+# distance modification coefficients of the two meshes, from the profile shifts); one carrier needs
+# (z_R - z_S - 2 z_P) / 2 = y_1 - y_2, and the shift coefficients in use (|x| up to about 0.5 to 1) give
+# |y_1 - y_2| up to about one module: a difference of up to 2 teeth.
+PROFILE_SHIFT_TEETH = 2
+
+
+def teeth_mismatch_message(component: str, z_s: int, z_r: int, z_p: int) -> str:
+    """The text of ``planetary_teeth_mismatch``: what standard gears need, and when profile shift explains it.
+
+    Standard (unshifted) gears need z_R = z_S + 2 z_P for the planets to mesh with the sun and the ring at
+    one centre distance. Production sets often differ from it by a tooth or two, taken up by profile-shifted
+    pinions (the Toyota THS-II's published power-split teeth, sun 30, pinions 23, ring 78, are such a set):
+    then the warning says that the teeth are plausible as published; a larger difference cannot be taken up
+    and the warning asks to check them. Either way the model uses the numbers as given, since the pinions'
+    teeth enter no speed relation between sun, carrier and ring.
+
+    Parameters
+    ----------
+    component : str
+        The planetary set's id.
+    z_s, z_r, z_p : int
+        The teeth of its sun, ring and (single) planet set.
+
+    Returns
+    -------
+    str
+        The diagnostic's message.
+    """
+    standard = z_s + 2 * z_p
+    difference = z_r - standard
+    head = (
+        f"The planetary set '{component}' has z_S = {z_s}, z_R = {z_r}, z_P = {z_p}: standard (unshifted) gears "
+        f"need z_R = z_S + 2 z_P = {standard} for the planets to fit between sun and ring."
+    )
+    tail = (
+        " The model uses the numbers as given: the pinions' teeth do not change the ratios between sun, carrier "
+        "and ring."
+    )
+    if abs(difference) <= PROFILE_SHIFT_TEETH:
+        teeth = "tooth" if abs(difference) == 1 else "teeth"
+        return (
+            f"{head} A difference of {abs(difference)} {teeth} is taken up by profile-shifted pinions, which "
+            "production sets use: the published teeth of the Toyota THS-II's power-split device (sun 30, pinions "
+            "23, ring 78) are such a set, so published teeth like these are plausible as given." + tail
+        )
+    return (
+        f"{head} A difference of {abs(difference)} teeth is more than profile-shifted gears take up "
+        f"({PROFILE_SHIFT_TEETH} at most): check the teeth." + tail
+    )
 
 
 def structure_diagnostics(topology: Topology, one: StepOne, two: StepTwo, arithmetic: Arithmetic) -> list[Diagnostic]:

@@ -80,6 +80,8 @@ class Code(StrEnum):
     UNSTABLE_MODEL = "unstable_model"
     UNDAMPED_MODES = "undamped_modes"
     COARSE_TIME_GRID = "coarse_time_grid"
+    CLUTCH_NOT_LOCKED = "clutch_not_locked"  # a slip-phase shift's on-coming element did not lock before the end
+    CLUTCH_SLIPS_AFTER_LOCK = "clutch_slips_after_lock"  # after its lock it must carry more than its torque capacity
     CHECKS_INCOMPLETE = "checks_incomplete"  # /validate could not finish its computed checks (service only)
 
 
@@ -135,7 +137,11 @@ def warning(code: Code, message: str, components: Iterable[str] = (), path: str 
 
 def pointer(*parts: str | int) -> str:
     """A JSON pointer (RFC 6901) from path parts."""
-    return "".join("/" + str(p).replace("~", "~0").replace("/", "~1") for p in parts)
+    texts = [str(p) for p in parts]
+    joined = "".join(texts)
+    if "~" in joined or "/" in joined:  # rare (an id with a slash): escape part by part
+        return "".join("/" + t.replace("~", "~0").replace("/", "~1") for t in texts)
+    return "/" + "/".join(texts) if texts else ""
 
 
 class TopologyError(ValueError):

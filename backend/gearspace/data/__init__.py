@@ -5,7 +5,7 @@ their names, so that a Gearspace installed anywhere, outside the repository, can
 
 >>> import gearspace
 >>> gearspace.examples()
-['eight_speed_automatic', 'paper_fig3', 'ravigneaux', 'simple_planetary', 'simpson_three_speed', ...]
+['eight_speed_automatic', 'eight_speed_drivetrain', 'paper_fig3', 'ravigneaux', 'simple_planetary', ...]
 >>> document = gearspace.example("paper_fig3")
 >>> document["name"]
 'Paper Fig. 3: conventional drivetrain with differential'
@@ -81,7 +81,7 @@ def example(name: str) -> dict[str, Any]:
     >>> gearspace.example("paper_fig4")
     Traceback (most recent call last):
     ...
-    ValueError: There is no example 'paper_fig4'. The examples are: eight_speed_automatic, paper_fig3, ...
+    ValueError: There is no example 'paper_fig4'. The examples are: eight_speed_automatic, eight_speed_drivetrain, ...
     """
     known = examples()
     if name not in known:  # also keeps the name from reaching outside examples/ ("../x")

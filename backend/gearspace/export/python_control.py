@@ -4,6 +4,10 @@ And :func:`to_control`, the same system without a script (:meth:`Model.to_contro
 
 Where the model's parameters are symbols, the script is a function of them: ``build(J_1=0.2, ...)`` (each symbol a
 keyword argument, its value the default) and ``sys_model = build()``; see :mod:`gearspace.export.scripts`.
+
+Run as a program (``python model.py``) the script prints a short summary: the numbers of states, inputs and outputs
+with their names, and the poles (each complex pair once, with its frequency and damping ratio; a real pole with its
+time constant). Imported, or run with ``runpy.run_path``, it prints nothing (issue 18).
 """
 
 from __future__ import annotations
@@ -34,8 +38,36 @@ PYTHON_RESERVED = frozenset(keyword.kwlist) | {
     "INPUTS",
     "OUTPUTS",
     "NAME",
+    "print_summary",
     *SYSTEM_MATRICES,
 }
+
+# The summary printed when the script runs as a program (not when it is imported): its names are the
+# script's own (``print_summary``, reserved above), and it only reads ``sys_model``, NAME and the labels.
+SUMMARY = '''
+
+def print_summary(system=None):
+    """Print the numbers of states, inputs and outputs, their names and the poles (1/s) of the system."""
+    system = sys_model if system is None else system
+    poles = np.linalg.eigvals(np.asarray(system.A, dtype=float)) if system.nstates else np.zeros(0, dtype=complex)
+    print(f"{NAME}: {system.nstates} states, {system.ninputs} inputs, {system.noutputs} outputs")
+    print("  states: " + (", ".join(system.state_labels) or "none"))
+    print("  inputs: " + (", ".join(system.input_labels) or "none"))
+    print("  outputs: " + (", ".join(system.output_labels) or "none"))
+    print(f"  poles (1/s), {len(poles)}:" if len(poles) else "  poles: none")
+    scale = max([1.0, *(abs(p) for p in poles)])
+    for p in sorted(poles, key=lambda p: (abs(p), -p.imag)):
+        if abs(p.imag) <= 1e-12 * scale:  # a real pole
+            tau = "rigid (a free motion)" if abs(p.real) <= 1e-12 * scale else f"time constant {-1 / p.real:.6g} s"
+            print(f"    {p.real:.6g}   {tau}")
+        elif p.imag > 0:  # a complex pair, once
+            hz, zeta = abs(p) / (2 * np.pi), -p.real / abs(p)
+            print(f"    {p.real:.6g} +/- {p.imag:.6g}j   {hz:.6g} Hz, damping ratio {zeta:.4g}")
+
+
+if __name__ == "__main__":
+    print_summary()
+'''.splitlines()
 
 
 def to_control(model: Model) -> control.StateSpace:
@@ -130,6 +162,7 @@ def script(model: Model) -> str:
             rows = [[PYTHON_NUMBERS.float(x) for x in row] for row in float_matrix(matrix)]
             lines += _matrix(name, rows, matrix.shape, "")
         lines += [f"sys_model = {call}"]
+    lines += SUMMARY
     return "\n".join(lines) + "\n"
 
 

@@ -116,7 +116,7 @@ export interface paths {
         put?: never;
         /**
          * Analyze the dynamics of the numeric model
-         * @description On the numeric model (every symbol needs a value): the modes of A (kind oscillating, real or rigid; eigenvalue, natural frequency |lambda|/2 pi, damping ratio, the shape on every state x = J_x v with the dominant shafts), frequency responses (magnitude in dB and unwrapped phase in degrees of each chosen input/output pair on a log grid chosen from the modes, denser near resonances, with DC gains), a time response (step, impulse, or a simulation with a signal per input: constant, step, ramp, sine, table; exact first-order-hold discretization) and a shift (a simulation through a sequence of modes of the shift table: at each switch the generalized momentum of the new coordinates is kept, M_q,new q+ = J_x,new^T M_bar x-, and the kinetic energy lost is reported). Each part is optional; limits: 5,000 frequencies, 20,000 time samples, 64 switches.
+         * @description On the numeric model (every symbol needs a value): the modes of A (kind oscillating, real or rigid; eigenvalue, natural frequency |lambda|/2 pi, damping ratio, the shape on every state x = J_x v with the dominant shafts), frequency responses (magnitude in dB and unwrapped phase in degrees of each chosen input/output pair on a log grid chosen from the modes, denser near resonances, with DC gains), a time response (step, impulse, or a simulation with a signal per input: constant, step, ramp, sine, table; exact first-order-hold discretization) and a shift (a simulation through a sequence of modes of the shift table: at each switch the generalized momentum of the new coordinates is kept, M_q,new q+ = J_x,new^T M_bar x-, and the kinetic energy lost is reported) and the modes per gear (each gear of the shift table: its ratio, its oscillating modes with the share of strain energy in each flexible shaft, the shuffle (the lowest one) and the damper mode). Each part is optional; limits: 5,000 frequencies, 20,000 time samples, 64 switches.
          */
         post: operations["analysis_endpoint_api_v1_analysis_post"];
         delete?: never;
@@ -253,6 +253,11 @@ export interface components {
             frequency_response: components["schemas"]["FrequencyResponseOut"] | null;
             time_response: components["schemas"]["TimeResponseOut"] | null;
             shift: components["schemas"]["ShiftOut"] | null;
+            /**
+             * Gears
+             * @description the modes per gear of the shift table
+             */
+            gears: components["schemas"]["GearModesOut"][] | null;
             /** Warnings */
             warnings: components["schemas"]["DiagnosticOut"][];
         };
@@ -261,7 +266,7 @@ export interface components {
          * @description Stable diagnostic codes. Never rename one: clients depend on them.
          * @enum {string}
          */
-        Code: "invalid_json" | "invalid_document" | "too_many_problems" | "too_many_components" | "unsupported_schema_version" | "missing_field" | "unknown_field" | "invalid_field" | "invalid_id" | "duplicate_id" | "unknown_component_type" | "missing_port" | "invalid_port" | "unknown_shaft" | "not_a_rigid_shaft" | "not_a_flexible_shaft" | "same_shaft_twice" | "planet_count_mismatch" | "unconnected_component" | "missing_parameter" | "invalid_parameter" | "invalid_symbol_name" | "negative_parameter" | "nonpositive_stiffness" | "invalid_teeth_count" | "parameter_too_large" | "conflicting_symbol_values" | "unknown_state" | "not_a_state" | "duplicate_state" | "invalid_shift_table" | "unknown_clutch" | "not_a_clutch" | "duplicate_mode" | "too_many_modes" | "invalid_layout" | "singular_mass_matrix" | "redundant_constraint" | "locked_shafts" | "fully_locked" | "planetary_teeth_mismatch" | "missing_values" | "value_dependent_structure" | "ineffective_planetary" | "indeterminate_torques" | "unstable_model" | "undamped_modes" | "coarse_time_grid" | "checks_incomplete";
+        Code: "invalid_json" | "invalid_document" | "too_many_problems" | "too_many_components" | "unsupported_schema_version" | "missing_field" | "unknown_field" | "invalid_field" | "invalid_id" | "duplicate_id" | "unknown_component_type" | "missing_port" | "invalid_port" | "unknown_shaft" | "not_a_rigid_shaft" | "not_a_flexible_shaft" | "same_shaft_twice" | "planet_count_mismatch" | "unconnected_component" | "missing_parameter" | "invalid_parameter" | "invalid_symbol_name" | "negative_parameter" | "nonpositive_stiffness" | "invalid_teeth_count" | "parameter_too_large" | "conflicting_symbol_values" | "unknown_state" | "not_a_state" | "duplicate_state" | "invalid_shift_table" | "unknown_clutch" | "not_a_clutch" | "duplicate_mode" | "too_many_modes" | "invalid_layout" | "singular_mass_matrix" | "redundant_constraint" | "locked_shafts" | "fully_locked" | "planetary_teeth_mismatch" | "missing_values" | "value_dependent_structure" | "ineffective_planetary" | "indeterminate_torques" | "unstable_model" | "undamped_modes" | "coarse_time_grid" | "clutch_not_locked" | "clutch_slips_after_lock" | "checks_incomplete";
         /** Complex */
         Complex: {
             /** Re */
@@ -326,6 +331,51 @@ export interface components {
              */
             path: string;
         };
+        /** EnergyBalanceOut */
+        EnergyBalanceOut: {
+            /**
+             * Initial J
+             * @description stored at 0: 1/2 sum J w^2 + 1/2 sum k phi^2
+             */
+            initial_j: number;
+            /**
+             * Final J
+             * @description stored at the end
+             */
+            final_j: number;
+            /**
+             * Input Work J
+             * @description work of each input (torque inputs, other open clutches)
+             */
+            input_work_j: {
+                [key: string]: number;
+            };
+            /**
+             * Damping J
+             * @description taken by the dampers
+             */
+            damping_j: number;
+            /**
+             * Clutch J
+             * @description dissipated by the slipping elements
+             */
+            clutch_j: number;
+            /**
+             * Engagement J
+             * @description kinetic energy lost at the switches (~0)
+             */
+            engagement_j: number;
+            /**
+             * Residual J
+             * @description initial + work - final - damping - clutch - engagement
+             */
+            residual_j: number;
+            /**
+             * Relative Residual
+             * @description |residual| / the largest term
+             */
+            relative_residual: number;
+        };
         /**
          * ErrorCode
          * @description Stable codes of error answers. Never rename one: clients (the editor's ``explainFailure``) switch on them.
@@ -381,6 +431,95 @@ export interface components {
             resonances_hz: number[];
             /** Pairs */
             pairs: components["schemas"]["PairOut"][];
+        };
+        /** GearModeOut */
+        GearModeOut: {
+            eigenvalue: components["schemas"]["Complex"];
+            /**
+             * Frequency Hz
+             * @description |lambda| / 2 pi: the undamped natural frequency
+             */
+            frequency_hz: number;
+            /**
+             * Damped Frequency Hz
+             * @description |Im lambda| / 2 pi
+             */
+            damped_frequency_hz: number;
+            /**
+             * Damping Ratio
+             * @description -Re lambda / |lambda|
+             */
+            damping_ratio: number | null;
+            /**
+             * Dominant
+             * @description the states that move most (speeds, then torsions)
+             */
+            dominant: string[];
+            /**
+             * Spring
+             * @description the flexible shaft storing the largest share of the strain energy
+             */
+            spring: string | null;
+            /**
+             * Strain Energy
+             * @description the largest shares (at most 4, each at least 1 %)
+             */
+            strain_energy: components["schemas"]["StrainEnergyOut"][];
+        };
+        /** GearModesOut */
+        GearModesOut: {
+            /**
+             * Gear
+             * @description the gear's name in the shift table
+             */
+            gear: string;
+            /** Engaged */
+            engaged: string[];
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "gear" | "locked" | "neutral" | "multi_dof";
+            /**
+             * Ratio
+             * @description input / output speed of the shift table; null unless status is gear
+             */
+            ratio: number | null;
+            /**
+             * Ratio Exact
+             * @description the same as an exact rational
+             */
+            ratio_exact: string | null;
+            /**
+             * Modes
+             * @description the oscillating modes of the gear's model, lowest first
+             */
+            modes: components["schemas"]["GearModeOut"][];
+            /**
+             * Real Modes
+             * @description modes that do not oscillate: real (first-order, overdamped)
+             */
+            real_modes: number;
+            /**
+             * Rigid Modes
+             * @description rigid-body modes (lambda = 0)
+             */
+            rigid_modes: number;
+            /**
+             * Shuffle
+             * @description index in modes of the shuffle: the lowest oscillating mode
+             */
+            shuffle: number | null;
+            /**
+             * Damper
+             * @description the flexible shaft taken as the damper
+             */
+            damper: string | null;
+            /**
+             * Damper Mode
+             * @description index in modes of the damper mode: of the other oscillating modes, the one storing the largest share of its strain energy in the damper
+             */
+            damper_mode: number | null;
         };
         /**
          * GearOut
@@ -683,6 +822,38 @@ export interface components {
             /** Label */
             label: string | null;
         };
+        /** OutputTorqueOut */
+        OutputTorqueOut: {
+            /**
+             * Before Nm
+             * @description just before the shift starts
+             */
+            before_nm: number | null;
+            /**
+             * At Start After Nm
+             * @description just after the release
+             */
+            at_start_after_nm: number | null;
+            /**
+             * Min Nm
+             * @description the least from the start on (the torque hole)
+             */
+            min_nm: number | null;
+            /**
+             * Max Nm
+             * @description the most from the start on
+             */
+            max_nm: number | null;
+            /** At Lock Before Nm */
+            at_lock_before_nm: number | null;
+            /** At Lock After Nm */
+            at_lock_after_nm: number | null;
+            /**
+             * Max Rate Nm S
+             * @description the largest |dT/dt| between samples from the start on (jerk)
+             */
+            max_rate_nm_s: number | null;
+        };
         /** PairOut */
         PairOut: {
             /** Input */
@@ -772,6 +943,8 @@ export interface components {
             segments: components["schemas"]["SegmentOut"][];
             /** Events */
             events: components["schemas"]["EventOut"][];
+            /** @description a slip-phase shift's own results (null for a sequence) */
+            slip?: components["schemas"]["SlipOut"] | null;
         };
         /**
          * ShiftTableResponse
@@ -804,6 +977,100 @@ export interface components {
             spread: components["schemas"]["QuantityOut"] | null;
             /** Warnings */
             warnings: components["schemas"]["DiagnosticOut"][];
+        };
+        /** SlipOut */
+        SlipOut: {
+            /**
+             * From
+             * @description the gear's name (null: given as clutches)
+             */
+            from: string | null;
+            /** To */
+            to: string | null;
+            /** From Engaged */
+            from_engaged: string[];
+            /** To Engaged */
+            to_engaged: string[];
+            /** Oncoming */
+            oncoming: string;
+            /** Offgoing */
+            offgoing: string | null;
+            /**
+             * Start
+             * @description s
+             */
+            start: number;
+            /** Locked */
+            locked: boolean;
+            /**
+             * Lock Time
+             * @description s: the slip speed's zero on the exact solution; null: not locked
+             */
+            lock_time: number | null;
+            /**
+             * Time To Lock
+             * @description s: lock_time - start
+             */
+            time_to_lock: number | null;
+            /**
+             * Slip Direction
+             * @description sign of the slip at the start (+1, -1; 0: in step, locked at once)
+             */
+            slip_direction: number;
+            /** Output */
+            output: string;
+            /** Engine */
+            engine: string;
+            /**
+             * Clutch Torque Nm
+             * @description the prescribed magnitude T_c (0 before the start)
+             */
+            clutch_torque_nm: (number | null)[];
+            /**
+             * Element Torque Nm
+             * @description the on-coming element's torque on its shaft a (slipping: -T_c sign; locked: its reaction)
+             */
+            element_torque_nm: (number | null)[];
+            /**
+             * Offgoing Torque Nm
+             * @description the same for the off-going element
+             */
+            offgoing_torque_nm: (number | null)[];
+            /**
+             * Slip Speed Rad S
+             * @description w_a - w_b of the on-coming element
+             */
+            slip_speed_rad_s: (number | null)[];
+            /** Output Torque Nm */
+            output_torque_nm: (number | null)[];
+            /** Engine Speed Rad S */
+            engine_speed_rad_s: (number | null)[];
+            /**
+             * Clutch Power W
+             * @description T_c |slip| while slipping
+             */
+            clutch_power_w: (number | null)[];
+            /**
+             * Clutch Energy J
+             * @description its integral from 0
+             */
+            clutch_energy_j: (number | null)[];
+            /**
+             * Input Torques Nm
+             * @description the torque inputs' signals
+             */
+            input_torques_nm: {
+                [key: string]: (number | null)[];
+            };
+            /** Dissipated Energy J */
+            dissipated_energy_j: number;
+            /**
+             * Lock Energy Jump J
+             * @description kinetic energy lost at the lock (~0)
+             */
+            lock_energy_jump_j: number | null;
+            output_torque: components["schemas"]["OutputTorqueOut"];
+            energy_balance: components["schemas"]["EnergyBalanceOut"];
         };
         /**
          * SparseNumericOut
@@ -914,6 +1181,19 @@ export interface components {
              * @description one element released and one applied
              */
             single_element: boolean;
+        };
+        /** StrainEnergyOut */
+        StrainEnergyOut: {
+            /**
+             * Shaft
+             * @description a flexible shaft
+             */
+            shaft: string;
+            /**
+             * Share
+             * @description its share of the mode's strain energy k |dphi|^2 (the shares sum to 1)
+             */
+            share: number;
         };
         /** TimeResponseOut */
         TimeResponseOut: {
@@ -1278,6 +1558,43 @@ export interface components {
              */
             value: number;
         };
+        /** ConstantTorque */
+        ConstantTorque: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "constant";
+            /**
+             * Value
+             * @description N·m, at least 0
+             */
+            value: number;
+        };
+        /** FillTorque */
+        FillTorque: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "fill";
+            /**
+             * Max
+             * @description N·m, at least 0
+             */
+            max: number;
+            /**
+             * Delay
+             * @description s after the start before the torque rises
+             * @default 0
+             */
+            delay: number;
+            /**
+             * Time Constant
+             * @description s, more than 0: max (1 - exp(-(t - delay)/tau))
+             */
+            time_constant: number;
+        };
         /** FrequencyResponseIn */
         FrequencyResponseIn: {
             /**
@@ -1305,6 +1622,21 @@ export interface components {
              */
             f_max_hz: number | null;
         };
+        /** GearsIn */
+        GearsIn: {
+            /**
+             * Gears
+             * @description names of the shift table's gears (default: every gear, in its order)
+             * @default null
+             */
+            gears: string[] | null;
+            /**
+             * Damper
+             * @description the flexible shaft whose mode is the damper mode (default: the first one with an end on the shift table's input shaft)
+             * @default null
+             */
+            damper: string | null;
+        };
         /** PairIn */
         PairIn: {
             /** Input */
@@ -1331,10 +1663,43 @@ export interface components {
              */
             time: number;
         };
+        /** RampTorque */
+        RampTorque: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "ramp";
+            /**
+             * Initial
+             * @description N·m at the shift's start, at least 0
+             * @default 0
+             */
+            initial: number;
+            /**
+             * Final
+             * @description N·m after `duration`, held; at least 0
+             */
+            final: number;
+            /**
+             * Duration
+             * @description s, more than 0
+             */
+            duration: number;
+        };
         /** ShiftIn */
         ShiftIn: {
-            /** Sequence */
-            sequence: components["schemas"]["SwitchIn"][];
+            /**
+             * Sequence
+             * @description instant engagements (or `slip`, not both)
+             * @default null
+             */
+            sequence: components["schemas"]["SwitchIn"][] | null;
+            /**
+             * @description a shift with its slip phase: release, slip with a clutch torque, lock (or `sequence`)
+             * @default null
+             */
+            slip: components["schemas"]["SlipIn"] | null;
             /**
              * Inputs
              * @description a signal per input id (torque inputs, slipping clutches)
@@ -1350,9 +1715,10 @@ export interface components {
             t_end: number | null;
             /**
              * Points
-             * @default 1500
+             * @description samples; default: 10 per period of the fastest mode over t_end, 1,500 to 10,000 (1,500 without t_end)
+             * @default null
              */
-            points: number;
+            points: number | null;
             /**
              * Initial State
              * @default null
@@ -1388,6 +1754,60 @@ export interface components {
              * @default 0
              */
             offset: number;
+        };
+        /** SlipIn */
+        SlipIn: {
+            /**
+             * From
+             * @description the gear shifted from: a name of the shift table, or the clutches engaged
+             */
+            from: string | string[];
+            /**
+             * To
+             * @description the gear shifted to (name or clutches); optional when `oncoming` is given
+             * @default null
+             */
+            to: string | string[] | null;
+            /**
+             * Oncoming
+             * @description the element that slips and locks (default: the one `to` adds)
+             * @default null
+             */
+            oncoming: string | null;
+            /**
+             * Offgoing
+             * @description the element released at `start` (default: the one `to` drops)
+             * @default null
+             */
+            offgoing: string | null;
+            /**
+             * Start
+             * @description s, more than 0: the shift starts
+             */
+            start: number;
+            /**
+             * Clutch Torque
+             * @description the on-coming element's torque magnitude, against its slip
+             */
+            clutch_torque: components["schemas"]["ConstantTorque"] | components["schemas"]["RampTorque"] | components["schemas"]["TableTorque"] | components["schemas"]["FillTorque"];
+            /**
+             * Output
+             * @description the output torque: a flexible shaft or torsion sensor (k phi + d phi'), or a rigid shaft (the torque the gears and clutches apply to it); default the shift table's output
+             * @default null
+             */
+            output: string | null;
+            /**
+             * Engine
+             * @description the engine speed's rigid shaft or speed sensor; default the table's input
+             * @default null
+             */
+            engine: string | null;
+            /**
+             * Uniform Start
+             * @description start turning as one body at the initial_state's speeds, accelerating uniformly under the inputs (no vibration before the shift); false: the initial_state as given, the rest at rest
+             * @default true
+             */
+            uniform_start: boolean;
         };
         /** StepSignal */
         StepSignal: {
@@ -1444,6 +1864,22 @@ export interface components {
                 number
             ][];
         };
+        /** TableTorque */
+        TableTorque: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "table";
+            /**
+             * Points
+             * @description [s since the start, N·m]: increasing in time, torques at least 0; linear between, held outside
+             */
+            points: [
+                number,
+                number
+            ][];
+        };
         /** TimeResponseIn */
         TimeResponseIn: {
             /**
@@ -1474,9 +1910,10 @@ export interface components {
             t_end: number | null;
             /**
              * Points
-             * @default 1000
+             * @description samples, t = 0 and t_end included; default: 10 per period of the fastest mode over t_end, 1,000 to 10,000 (1,000 without t_end)
+             * @default null
              */
-            points: number;
+            points: number | null;
             /**
              * Initial State
              * @description state id -> value (default: rest)
@@ -1508,6 +1945,11 @@ export interface components {
             time_response: components["schemas"]["TimeResponseIn"] | null;
             /** @default null */
             shift: components["schemas"]["ShiftIn"] | null;
+            /**
+             * @description the modes in each gear of the document's shift table
+             * @default null
+             */
+            gears: components["schemas"]["GearsIn"] | null;
         };
     };
     responses: never;
@@ -1522,10 +1964,13 @@ export type Code = components['schemas']['Code'];
 export type Complex = components['schemas']['Complex'];
 export type DefinitionOut = components['schemas']['DefinitionOut'];
 export type DiagnosticOut = components['schemas']['DiagnosticOut'];
+export type EnergyBalanceOut = components['schemas']['EnergyBalanceOut'];
 export type ErrorCode = components['schemas']['ErrorCode'];
 export type ErrorResponse = components['schemas']['ErrorResponse'];
 export type EventOut = components['schemas']['EventOut'];
 export type FrequencyResponseOut = components['schemas']['FrequencyResponseOut'];
+export type GearModeOut = components['schemas']['GearModeOut'];
+export type GearModesOut = components['schemas']['GearModesOut'];
 export type GearOut = components['schemas']['GearOut'];
 export type Health = components['schemas']['Health'];
 export type InputOut = components['schemas']['InputOut'];
@@ -1534,17 +1979,20 @@ export type ModeOut = components['schemas']['ModeOut'];
 export type ModelResponse = components['schemas']['ModelResponse'];
 export type ModesResponse = components['schemas']['ModesResponse'];
 export type OutputOut = components['schemas']['OutputOut'];
+export type OutputTorqueOut = components['schemas']['OutputTorqueOut'];
 export type PairOut = components['schemas']['PairOut'];
 export type PresetSummary = components['schemas']['PresetSummary'];
 export type QuantityOut = components['schemas']['QuantityOut'];
 export type SegmentOut = components['schemas']['SegmentOut'];
 export type ShiftOut = components['schemas']['ShiftOut'];
 export type ShiftTableResponse = components['schemas']['ShiftTableResponse'];
+export type SlipOut = components['schemas']['SlipOut'];
 export type SparseNumericOut = components['schemas']['SparseNumericOut'];
 export type SparseSymbolicOut = components['schemas']['SparseSymbolicOut'];
 export type SpeedsOut = components['schemas']['SpeedsOut'];
 export type StateOut = components['schemas']['StateOut'];
 export type StepOut = components['schemas']['StepOut'];
+export type StrainEnergyOut = components['schemas']['StrainEnergyOut'];
 export type TimeResponseOut = components['schemas']['TimeResponseOut'];
 export type ValidateResponse = components['schemas']['ValidateResponse'];
 export type Topology = components['schemas']['Topology'];
@@ -1574,14 +2022,20 @@ export type TopologyTorsionSensor = components['schemas']['Topology_torsion_sens
 export type TopologyShiftTable = components['schemas']['Topology_shift_table'];
 export type TopologyShiftMode = components['schemas']['Topology_shift_mode'];
 export type ConstantSignal = components['schemas']['ConstantSignal'];
+export type ConstantTorque = components['schemas']['ConstantTorque'];
+export type FillTorque = components['schemas']['FillTorque'];
 export type FrequencyResponseIn = components['schemas']['FrequencyResponseIn'];
+export type GearsIn = components['schemas']['GearsIn'];
 export type PairIn = components['schemas']['PairIn'];
 export type RampSignal = components['schemas']['RampSignal'];
+export type RampTorque = components['schemas']['RampTorque'];
 export type ShiftIn = components['schemas']['ShiftIn'];
 export type SineSignal = components['schemas']['SineSignal'];
+export type SlipIn = components['schemas']['SlipIn'];
 export type StepSignal = components['schemas']['StepSignal'];
 export type SwitchIn = components['schemas']['SwitchIn'];
 export type TableSignal = components['schemas']['TableSignal'];
+export type TableTorque = components['schemas']['TableTorque'];
 export type TimeResponseIn = components['schemas']['TimeResponseIn'];
 export type AnalysisRequest = components['schemas']['AnalysisRequest'];
 export type $defs = Record<string, never>;

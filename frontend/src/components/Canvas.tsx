@@ -3,6 +3,7 @@ import {
   BackgroundVariant,
   ConnectionLineType,
   Controls,
+  getViewportForBounds,
   MiniMap,
   ReactFlow,
   useReactFlow,
@@ -16,6 +17,8 @@ import { useCallback, useEffect, useRef, type DragEvent } from 'react';
 import { COMPONENT_DEFS, connectedIds, isComponentType } from '../model/components';
 import type { GearNode, WireEdge as WireEdgeType } from '../model/document';
 import { dropMessage, planDrop, type DropNode } from '../model/drop';
+import { fitClear, type FitPadding, type Overlay } from '../model/fit';
+import { captionExtent } from '../model/captions';
 import { editorStore, useEditor } from '../store/hooks';
 import { ComponentNode } from './ComponentNode';
 import { WireEdge } from './WireEdge';
@@ -48,7 +51,22 @@ const onDelete: OnDelete<GearNode, WireEdgeType> = ({ nodes, edges }) => {
 };
 
 // the captions hang about 35 px under the lowest nodes (at least 9.5 px text, see styles/canvas.css)
-const FIT_PADDING = { x: 0.15, top: 0.1, bottom: '44px' } as const;
+const FIT_PADDING: FitPadding = { x: 0.15, top: 0.1, bottom: '44px' };
+const MIN_ZOOM = 0.15;
+const FIT_MAX_ZOOM = 1.25;
+
+/** The overlays of the canvas (minimap, zoom buttons) in pane coordinates. */
+function overlays(pane: DOMRect): Overlay[] {
+  const out: Overlay[] = [];
+  for (const [selector, corner] of [
+    ['.react-flow__minimap', 'bottom-right'],
+    ['.react-flow__controls', 'bottom-left'],
+  ] as const) {
+    const r = document.querySelector(`.gs-canvas ${selector}`)?.getBoundingClientRect();
+    if (r && r.width > 0) out.push({ rect: { x: r.x - pane.x, y: r.y - pane.y, width: r.width, height: r.height }, corner });
+  }
+  return out;
+}
 
 export function Canvas() {
   const nodes = useEditor((s) => s.nodes);
@@ -70,6 +88,19 @@ export function Canvas() {
   // start (a restored drawing). Not xyflow's fitView prop: it fits to the nodes measured first,
   // often a single one.
   const pendingFit = useRef(-1);
+  // Fit the drawing in, nothing of it under the minimap or the zoom buttons (model/fit.ts); more
+  // room below: the captions (ids, labels) hang under the nodes and are not in their boxes.
+  const fitDrawing = useCallback(() => {
+    const pane = document.querySelector('.gs-canvas')?.getBoundingClientRect();
+    const shown = flow.getNodes().filter((n) => !n.hidden);
+    if (!pane || shown.length === 0) return;
+    const bounds = flow.getNodesBounds(shown);
+    const parts = (zoom: number) => shown.map((n) => captionExtent(n.data.component, n.position, zoom));
+    const viewport = fitClear(parts, overlays(pane), pane, FIT_PADDING, (padding) =>
+      getViewportForBounds(bounds, pane.width, pane.height, MIN_ZOOM, FIT_MAX_ZOOM, padding),
+    );
+    void flow.setViewport(viewport, { duration: 200 });
+  }, [flow]);
   useEffect(() => {
     if (fitRequest > 0) pendingFit.current = fitRequest;
   }, [fitRequest]);
@@ -84,9 +115,8 @@ export function Canvas() {
     }
     if (!nodes.every((n) => n.measured?.width && n.measured.height)) return;
     pendingFit.current = 0;
-    // more room below: the captions (ids, labels) hang under the nodes and are not in their boxes
-    void flow.fitView({ padding: FIT_PADDING, duration: 200, maxZoom: 1.25 });
-  }, [nodes, fitRequest, flow]);
+    fitDrawing();
+  }, [nodes, fitRequest, flow, fitDrawing]);
 
   useEffect(() => {
     if (!focusRequest) return;
@@ -178,12 +208,12 @@ export function Canvas() {
         connectionRadius={28}
         connectionLineType={ConnectionLineType.Straight}
         connectionLineStyle={{ stroke: '#2563eb', strokeWidth: 2, strokeDasharray: '5 4' }}
-        minZoom={0.15}
+        minZoom={MIN_ZOOM}
         maxZoom={3}
         ariaLabelConfig={{ 'node.a11yDescription.default': 'Press Enter to select, Delete to remove.' }}
       >
         <Background variant={BackgroundVariant.Dots} gap={20} size={1.2} color="#cbd5e1" />
-        <Controls position="bottom-left" fitViewOptions={{ padding: FIT_PADDING, duration: 200, maxZoom: 1.25 }} />
+        <Controls position="bottom-left" fitViewOptions={{ padding: FIT_PADDING, duration: 200, maxZoom: FIT_MAX_ZOOM }} onFitView={fitDrawing} />
         {roomy ? (
         <MiniMap
           position="bottom-right"

@@ -2,6 +2,7 @@ import { Handle, Position, useConnection, useUpdateNodeInternals, type NodeProps
 import { memo, useEffect, useRef, type CSSProperties, type KeyboardEvent } from 'react';
 import { COMPONENT_DEFS, portSlots, type PortSlot, type Side } from '../model/components';
 import { animationDelay, formatNumber, modeMarkVariables, type ModeMark } from '../model/analysis';
+import { captionTitle, componentSpec } from '../model/captions';
 import { TARGET_HANDLE, type GearNode } from '../model/document';
 import { sideToward } from '../model/geometry';
 import { connectKeyAction } from '../model/keyboard';
@@ -197,6 +198,7 @@ function ComponentNodeView({ id, data, selected }: NodeProps<GearNode>) {
     .filter(Boolean)
     .join(' ');
   const hasBottomPorts = slots.some((s) => s.slot.side === 'bottom');
+  const spec = componentSpec(component);
   return (
     <div
       className={classes}
@@ -208,11 +210,19 @@ function ComponentNodeView({ id, data, selected }: NodeProps<GearNode>) {
     >
       {mark ? <ModeMarkView id={id} mark={mark} animate={animate} /> : null}
       <ComponentSymbol type={type} engaged={engaged} />
-      {type === 'clutch' && !engaged ? <span className="gs-node__badge">slipping</span> : null}
       <div className={`gs-node__caption${hasBottomPorts ? ' gs-node__caption--low' : ''}`}>
         <span className="gs-node__id">{id}</span>
+        {spec !== null ? (
+          <span className={`gs-node__spec${type === 'clutch' ? ` gs-node__spec--${engaged ? 'engaged' : 'slipping'}` : ''}`} data-testid={`spec-${id}`}>
+            {spec}
+          </span>
+        ) : null}
         {component.label ? <span className="gs-node__label">{component.label}</span> : null}
       </div>
+      {/* the full text, shown on hover and keyboard focus of the node (styles/canvas.css) */}
+      <span className="gs-node__tip" role="tooltip" data-testid={`tip-${id}`}>
+        {captionTitle(component)}
+      </span>
       {slots.map(({ slot, fraction }) => {
         const connected = typeof slot.value === 'string';
         return (

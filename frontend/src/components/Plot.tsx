@@ -1,11 +1,14 @@
 // One plot of the Analysis tab: a PlotSpec (model/analysis.ts) drawn by uPlot on a canvas, made
 // and destroyed with the component, resized with its container; the legend toggles the series and
-// reads the values out at the cursor; vertical markers (resonances, shift events); PNG and CSV export.
-import { useEffect, useRef } from 'react';
+// reads the values out at the cursor (it scrolls when the curves are many); vertical markers
+// (resonances, shift events); PNG and CSV export. Curves that coincide (model/plots.ts) say so in
+// the legend ("= <the other>") and are dashed, so that the one drawn last does not hide the other.
+import { useEffect, useMemo, useRef } from 'react';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { downloadBlob, downloadText } from '../download';
 import { alignedData, csvText, formatNumber, plotFileName, type PlotSpec } from '../model/analysis';
+import { seriesLooks, type SeriesLook } from '../model/plots';
 
 const MARKER_COLOUR = 'rgba(220, 38, 38, 0.75)';
 /** uPlot's logarithmic distribution (its Distr is an ambient const enum, not usable here) */
@@ -34,6 +37,15 @@ function axisLabel(label: string, unit: string): string {
   return unit ? `${label} (${unit})` : label;
 }
 
+/** About the width (px) of a character of uPlot's axis label (bold 12 px). */
+const LABEL_CHAR_PX = 7;
+
+/** The y axis' label, or its unit alone when both would not fit along the axis ("dB re 1 (rad/s)/(N·m)"). */
+function yAxisLabel(spec: PlotSpec, room: number): string {
+  const full = axisLabel(spec.yLabel, spec.yUnit);
+  return spec.yUnit && full.length * LABEL_CHAR_PX > room ? spec.yUnit : full;
+}
+
 /** Vertical dashed lines at the spec's markers, their labels at the top. */
 function drawMarkers(u: uPlot, markers: PlotSpec['markers']) {
   if (markers.length === 0) return;
@@ -59,7 +71,13 @@ function drawMarkers(u: uPlot, markers: PlotSpec['markers']) {
   ctx.restore();
 }
 
-function options(spec: PlotSpec, width: number, height: number, syncKey: string | undefined): uPlot.Options {
+function options(
+  spec: PlotSpec,
+  looks: readonly SeriesLook[],
+  width: number,
+  height: number,
+  syncKey: string | undefined,
+): uPlot.Options {
   const markers = spec.markers;
   return {
     width,
@@ -77,7 +95,8 @@ function options(spec: PlotSpec, width: number, height: number, syncKey: string 
         ...(spec.logX ? { values: (_u: uPlot, splits: (number | null)[]) => splits.map((v) => logTick(v)) } : {}),
       },
       {
-        label: axisLabel(spec.yLabel, spec.yUnit),
+        // along the plot's height less the x axis (size and label)
+        label: yAxisLabel(spec, height - 56),
         labelSize: 20,
         size: 56,
         values: (_u: uPlot, splits: (number | null)[], _axis: number, _space: number, increment: number) =>
@@ -86,18 +105,20 @@ function options(spec: PlotSpec, width: number, height: number, syncKey: string 
     ],
     series: [
       { label: axisLabel(spec.xLabel, spec.xUnit), value: (_u, v) => formatNumber(v) },
-      ...spec.series.map(
-        (s): uPlot.Series => ({
-          label: s.label,
+      ...spec.series.map((s, i): uPlot.Series => {
+        const dash = looks[i]?.dash;
+        return {
+          label: looks[i]?.legend ?? s.label,
           stroke: s.stroke,
           width: 1.5,
-          points: { show: false },
+          ...(dash ? { dash } : {}),
+          points: { show: spec.points === true },
           value: (_u, v) => formatNumber(v),
-        }),
-      ),
+        };
+      }),
     ],
     cursor: syncKey ? { sync: { key: syncKey } } : {},
-    legend: { live: true },
+    legend: { live: true, markers: { dash: (_u: uPlot, i: number) => (looks[i - 1]?.dash ? 'dashed' : 'solid') } },
     hooks: {
       draw: [
         (u) => {
@@ -109,10 +130,12 @@ function options(spec: PlotSpec, width: number, height: number, syncKey: string 
 }
 
 /** The plot as a PNG: white background, the title above, the shown series' legend below. */
-function pngBlob(u: uPlot, spec: PlotSpec): Promise<Blob | null> {
+function pngBlob(u: uPlot, spec: PlotSpec, looks: readonly SeriesLook[]): Promise<Blob | null> {
   const source = u.ctx.canvas;
   const ratio = uPlot.pxRatio;
-  const shown = spec.series.map((s, i) => ({ ...s, show: u.series[i + 1]?.show !== false })).filter((s) => s.show);
+  const shown = spec.series
+    .map((s, i) => ({ ...s, label: looks[i]?.legend ?? s.label, dash: looks[i]?.dash ?? null, show: u.series[i + 1]?.show !== false }))
+    .filter((s) => s.show);
   const font = `${String(12 * ratio)}px system-ui, sans-serif`;
   const titleHeight = 26 * ratio;
   const rowHeight = 18 * ratio;
@@ -121,7 +144,7 @@ function pngBlob(u: uPlot, spec: PlotSpec): Promise<Blob | null> {
   if (!measure) return Promise.resolve(null);
   measure.font = font;
   // the legend's entries flow in rows under the plot
-  const rows: { x: number; row: number; text: string; stroke: string }[] = [];
+  const rows: { x: number; row: number; text: string; stroke: string; dash: number[] | null }[] = [];
   let x = 10 * ratio;
   let row = 0;
   for (const s of shown) {
@@ -130,7 +153,7 @@ function pngBlob(u: uPlot, spec: PlotSpec): Promise<Blob | null> {
       row += 1;
       x = 10 * ratio;
     }
-    rows.push({ x, row, text: s.label, stroke: s.stroke });
+    rows.push({ x, row, text: s.label, stroke: s.stroke, dash: s.dash });
     x += w;
   }
   const legendHeight = (shown.length ? row + 1 : 0) * rowHeight + 6 * ratio;
@@ -150,10 +173,12 @@ function pngBlob(u: uPlot, spec: PlotSpec): Promise<Blob | null> {
     const y = titleHeight + source.height + e.row * rowHeight + rowHeight / 2;
     ctx.strokeStyle = e.stroke;
     ctx.lineWidth = 2 * ratio;
+    ctx.setLineDash(e.dash ? e.dash.map((d) => (d * ratio) / 2) : []);
     ctx.beginPath();
     ctx.moveTo(e.x, y);
     ctx.lineTo(e.x + 16 * ratio, y);
     ctx.stroke();
+    ctx.setLineDash([]);
     ctx.fillStyle = '#0f172a';
     ctx.fillText(e.text, e.x + 22 * ratio, y);
   }
@@ -178,11 +203,12 @@ export function Plot({
 }) {
   const box = useRef<HTMLDivElement>(null);
   const plot = useRef<uPlot | null>(null);
+  const looks = useMemo(() => seriesLooks(spec.series, spec.y), [spec]);
 
   useEffect(() => {
     const el = box.current;
     if (!el) return undefined;
-    const u = new uPlot(options(spec, Math.max(200, el.clientWidth), height, syncKey), alignedData(spec), el);
+    const u = new uPlot(options(spec, looks, Math.max(200, el.clientWidth), height, syncKey), alignedData(spec), el);
     plot.current = u;
     const observer =
       typeof ResizeObserver === 'undefined'
@@ -197,12 +223,12 @@ export function Plot({
       u.destroy();
       if (plot.current === u) plot.current = null;
     };
-  }, [spec, height, syncKey]);
+  }, [spec, looks, height, syncKey]);
 
   const savePng = () => {
     const u = plot.current;
     if (!u) return;
-    void pngBlob(u, spec).then((blob) => {
+    void pngBlob(u, spec, looks).then((blob) => {
       if (blob) downloadBlob(blob, plotFileName(docName, spec, 'png'));
     });
   };
@@ -211,7 +237,13 @@ export function Plot({
   };
 
   return (
-    <figure className={`gs-plot${wide ? ' gs-plot--wide' : ''}`} data-testid={`plot-${spec.id}`} data-series={spec.series.length}>
+    <figure
+      className={`gs-plot${wide ? ' gs-plot--wide' : ''}`}
+      data-testid={`plot-${spec.id}`}
+      data-series={spec.series.length}
+      data-coinciding={looks.filter((l) => l.dash !== null).length}
+      data-y-label={yAxisLabel(spec, height - 56)}
+    >
       <figcaption className="gs-plot__bar">
         <span className="gs-plot__title">{spec.title}</span>
         <span className="gs-plot__actions">

@@ -30,7 +30,7 @@ export function Toolbar() {
     <header className="gs-toolbar">
       <div className="gs-brand">
         <span className="gs-brand__name">Gearspace</span>
-        <span className="gs-brand__doc" title={name}>
+        <span className="gs-brand__doc" title={name} data-testid="document-name">
           {name ?? 'Untitled drivetrain'}
         </span>
       </div>
@@ -120,6 +120,12 @@ export function Toolbar() {
       </div>
       <span className="gs-toolbar__spacer" />
       <div className="gs-toolbar__group" role="group" aria-label="Model">
+        {/* before the buttons: Compute keeps its place at the right end when it appears */}
+        {refused ? (
+          <span id="gs-compute-refused" className="gs-toolbar__refused" data-testid="compute-refused">
+            {refused} value{refused > 1 ? 's' : ''} not accepted
+          </span>
+        ) : null}
         <label className="gs-check" title="Symbolic matrices can take long for large drivetrains">
           <input
             type="checkbox"
@@ -141,11 +147,6 @@ export function Toolbar() {
         >
           Compute
         </button>
-        {refused ? (
-          <span id="gs-compute-refused" className="gs-toolbar__refused" data-testid="compute-refused">
-            {refused} value{refused > 1 ? 's' : ''} not accepted
-          </span>
-        ) : null}
       </div>
     </header>
   );

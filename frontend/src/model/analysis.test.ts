@@ -111,13 +111,19 @@ describe('the request', () => {
     expect(optionsProblem({ ...DEFAULT_ANALYSIS_OPTIONS, shift: { ...shift, rows: [] } })).toMatch(/at least one/);
   });
 
-  it('keys: the model (not its layout) and the settings; the shift table only with a shift', () => {
+  it('keys: the model (not its layout) and the settings; the shift table only with a shift or its gears', () => {
     const doc = eightSpeed();
     const k = analysisKeys(doc, DEFAULT_ANALYSIS_OPTIONS);
     const moved = { ...doc, layout: { input: { x: 1, y: 2 } } };
     expect(analysisKeys(moved, DEFAULT_ANALYSIS_OPTIONS)).toEqual(k);
     const renamed = { ...doc, shift_table: { ...doc.shift_table, modes: [] } };
-    expect(analysisKeys(renamed, DEFAULT_ANALYSIS_OPTIONS).settings).toBe(k.settings);
+    // the modes per gear are of the table's gears: a changed table is a changed request
+    expect(analysisKeys(renamed, DEFAULT_ANALYSIS_OPTIONS).settings).not.toBe(k.settings);
+    const input = { ...doc, shift_table: { ...doc.shift_table, modes: doc.shift_table?.modes ?? [], input: 'sun12' } };
+    expect(analysisKeys(input, DEFAULT_ANALYSIS_OPTIONS).settings).not.toBe(k.settings);
+    // without gears in the table, only a shift makes the table count
+    const bare = { ...renamed, shift_table: { ...renamed.shift_table, output: 'ring1' } };
+    expect(analysisKeys(bare, DEFAULT_ANALYSIS_OPTIONS).settings).toBe(analysisKeys(renamed, DEFAULT_ANALYSIS_OPTIONS).settings);
     const shift = { ...DEFAULT_ANALYSIS_OPTIONS, shift: defaultShift(doc) };
     expect(analysisKeys(renamed, shift).settings).not.toBe(analysisKeys(doc, shift).settings);
     expect(analysisKeys(doc, { ...DEFAULT_ANALYSIS_OPTIONS, timeEnd: 3 }).settings).not.toBe(k.settings);

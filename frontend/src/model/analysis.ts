@@ -4,7 +4,9 @@
 // No React, no DOM, no uPlot (it needs a canvas): components/Plot.tsx draws a PlotSpec.
 import { modelKey } from './document';
 import { slug } from './files';
+import { magnitudeUnit, pairRatioUnits } from './plots';
 import { drawingEngagement } from './shiftTable';
+import { slipProblem, slipShiftRequest, type SlipOptions } from './slipShift';
 import type {
   AnalysisAnswer,
   AnalysisMode,
@@ -33,6 +35,8 @@ export interface ShiftOptions {
   initialSpeed: number;
   /** constant torque (N·m) of the inputs that have one (missing: 0) */
   inputs: Record<string, number>;
+  /** a shift with its slip phase instead of the rows' instant engagements (model/slipShift.ts; null/absent: the rows) */
+  slip?: SlipOptions | null;
 }
 
 export interface AnalysisOptions {
@@ -74,8 +78,9 @@ export function optionsProblem(options: AnalysisOptions): string | null {
   if (!Number.isFinite(options.timeEnd) || options.timeEnd <= 0) return 'The end time of the time response must be above 0 s.';
   const shift = options.shift;
   if (!shift) return null;
-  if (shift.rows.length === 0) return 'The shift needs at least one row.';
   if (!Number.isFinite(shift.tEnd) || shift.tEnd <= 0) return 'The end time of the shift must be above 0 s.';
+  if (shift.slip) return Number.isFinite(shift.initialSpeed) ? null : 'The initial speed must be a number.'; // and requestProblem
+  if (shift.rows.length === 0) return 'The shift needs at least one row.';
   let last = -Infinity;
   for (const row of shift.rows) {
     if (!Number.isFinite(row.time) || row.time < 0) return 'The times of the shift must be numbers from 0 s on.';
@@ -87,7 +92,13 @@ export function optionsProblem(options: AnalysisOptions): string | null {
   return null;
 }
 
+/** Why the settings cannot be sent for this drawing (null: they can): optionsProblem, and a slip-phase shift's own. */
+export function requestProblem(doc: Pick<DraftDocument, 'components' | 'shift_table'>, options: AnalysisOptions): string | null {
+  return optionsProblem(options) ?? (options.shift ? slipProblem(doc, options.shift) : null);
+}
+
 function shiftRequest(doc: DraftDocument, shift: ShiftOptions): NonNullable<AnalysisRequest['shift']> {
+  if (shift.slip) return slipShiftRequest(doc, { ...shift, slip: shift.slip });
   const engaged = drawingEngagement(doc.components);
   const sequence: ShiftStep[] = shift.rows.map((r) =>
     r.mode === null ? { time: r.time, engaged: [...engaged] } : { time: r.time, mode: r.mode },
@@ -103,6 +114,11 @@ function shiftRequest(doc: DraftDocument, shift: ShiftOptions): NonNullable<Anal
   return out;
 }
 
+/** Whether the analysis asks for the modes per gear (model/gearModes.ts): the document's shift table has gears. */
+export function wantsGearModes(doc: Pick<DraftDocument, 'shift_table'>): boolean {
+  return (doc.shift_table?.modes.length ?? 0) > 0;
+}
+
 /** The body of POST /api/v1/analysis: modes, every frequency response pair, the step (impulse), the shift. */
 export function analysisRequest(doc: DraftDocument, options: AnalysisOptions): AnalysisRequest {
   const inputs = torqueInputs(doc.components).map((c) => c.id);
@@ -115,17 +131,18 @@ export function analysisRequest(doc: DraftDocument, options: AnalysisOptions): A
     frequency_response: { points: FREQUENCY_POINTS },
     time_response: { kind: options.timeKind, ...(input === undefined ? {} : { input }), t_end: options.timeEnd },
     shift: options.shift ? shiftRequest(doc, options.shift) : null,
+    gears: wantsGearModes(doc) ? {} : null,
   };
 }
 
 /**
  * What an answer was computed for, besides the model: the request's parts (and the shift table,
- * whose modes a shift names). An answer is stale once this or the document's modelKey differs.
+ * whose modes a shift names and whose gears the modes per gear are of). An answer is stale once this or the document's modelKey differs.
  */
 export function settingsKey(doc: DraftDocument, options: AnalysisOptions): string {
   const rest: Partial<AnalysisRequest> = { ...analysisRequest(doc, options) };
   delete rest.topology;
-  return JSON.stringify([rest, options.shift ? (doc.shift_table ?? null) : null]);
+  return JSON.stringify([rest, options.shift || rest.gears ? (doc.shift_table ?? null) : null]);
 }
 
 /** modelKey and settingsKey together. */
@@ -149,7 +166,12 @@ export function formatNumber(v: number | null | undefined, digits = 4): string {
 export interface ModeRowView {
   index: number;
   kind: AnalysisMode['kind'];
+  /** the undamped natural frequency (Hz); '—' for a real mode (a real pole has none: see timeConstant) */
   frequency: string;
+  /** -1 / Re λ (s): how fast the mode decays; '—' for a rigid mode (Re λ = 0) */
+  timeConstant: string;
+  /** the mode in a few words: "10 Hz", "τ = 80 s", "rigid" */
+  summary: string;
   /** the damped frequency, the eigenvalue and the time constant (a cell's title) */
   detail: string;
   damping: string;
@@ -167,10 +189,14 @@ export function modeRows(modes: readonly AnalysisMode[]): ModeRowView[] {
     ]
       .filter(Boolean)
       .join(', ');
+    const frequency = m.kind === 'rigid' ? '0' : m.kind === 'real' ? '—' : formatNumber(m.frequency_hz);
+    const timeConstant = m.time_constant_s === null ? '—' : formatNumber(m.time_constant_s);
     return {
       index,
       kind: m.kind,
-      frequency: m.kind === 'rigid' ? '0' : formatNumber(m.frequency_hz),
+      frequency,
+      timeConstant,
+      summary: m.kind === 'rigid' ? 'rigid' : m.kind === 'real' ? `τ = ${timeConstant} s` : `${frequency} Hz`,
       detail,
       damping: m.damping_ratio === null ? '—' : formatNumber(m.damping_ratio, 3),
       dominant: m.dominant,
@@ -243,6 +269,8 @@ export function animationDelay(mark: Pick<ModeMark, 'phase'>, period = MODE_PERI
 
 export interface PlotSeries {
   label: string;
+  /** the legend's text when it says more than the label (the unit of a Bode curve among others') */
+  legend?: string;
   /** the series' unit (the CSV header) */
   unit: string;
   stroke: string;
@@ -265,6 +293,8 @@ export interface PlotSpec {
   series: PlotSeries[];
   y: (number | null)[][];
   markers: { x: number; label: string }[];
+  /** draw each sample as a point too (a few samples: the gears of a shift table) */
+  points?: boolean;
 }
 
 /** Colours of the series, in turn (Tableau 10, readable on white). */
@@ -298,9 +328,18 @@ export function pairLabel(input: string, output: string): string {
   return `${input} → ${output}`;
 }
 
-/** The Bode plots: magnitude (dB) and phase (deg) against frequency (Hz, log), a curve per pair, resonances marked. */
-export function bodePlots(fr: FrequencyResponse): [PlotSpec, PlotSpec] {
+/**
+ * The Bode plots: magnitude (dB) and phase (deg) against frequency (Hz, log), a curve per pair,
+ * resonances marked. With the answer's inputs and outputs the magnitude says its reference, "dB re 1
+ * (rad/s)/(N·m)": on the axis when every pair has that unit, else in each curve's legend.
+ */
+export function bodePlots(
+  fr: FrequencyResponse,
+  signals?: Pick<AnalysisAnswer, 'inputs' | 'outputs'>,
+): [PlotSpec, PlotSpec] {
   const series = fr.pairs.map((p, i) => ({ label: pairLabel(p.input, p.output), stroke: colour(i) }));
+  const dbUnits = (signals ? pairRatioUnits(fr.pairs, signals) : fr.pairs.map(() => '')).map(magnitudeUnit);
+  const oneUnit = new Set(dbUnits).size <= 1;
   // The lowest resonances only: a chain of 200 shafts has a hundred, a red wall rather than marks.
   const markers = fr.resonances_hz
     .slice(0, MAX_RESONANCE_MARKERS)
@@ -312,8 +351,11 @@ export function bodePlots(fr: FrequencyResponse): [PlotSpec, PlotSpec] {
       id: 'bode-magnitude',
       title: 'Bode magnitude',
       yLabel: 'Magnitude',
-      yUnit: 'dB',
-      series: series.map((s) => ({ ...s, unit: 'dB' })),
+      yUnit: oneUnit ? (dbUnits[0] ?? 'dB') : 'dB',
+      series: series.map((s, i) => {
+        const unit = dbUnits[i] ?? 'dB';
+        return oneUnit ? { ...s, unit } : { ...s, unit, legend: `${s.label} (${unit})` };
+      }),
       y: fr.pairs.map((p) => p.magnitude_db),
     },
     {

@@ -61,7 +61,7 @@ describe('document <-> graph round trip', () => {
   it('keeps ids, labels, parameters, state_priority and layout', () => {
     const graph = documentToGraph(example('paper_fig3'));
     const w1 = graph.nodes.find((n) => n.id === 'w1');
-    expect(w1?.position).toEqual({ x: 150, y: 300 });
+    expect(w1?.position).toEqual(example('paper_fig3').layout?.w1);
     expect(w1?.data.component).toMatchObject({ label: 'Engine and flywheel', inertia: { symbol: 'J_1', value: 0.2 } });
     expect(graph.meta.statePriority).toEqual(['w1', 'w4', 'w5']);
     expect(w1?.ariaLabel).toBe('Rigid shaft w1: Engine and flywheel');

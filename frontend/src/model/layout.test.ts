@@ -1,21 +1,22 @@
 import { describe, expect, it } from 'vitest';
 import { portSlots } from './components';
 import type { Rect } from './geometry';
-import type { ElkNode } from 'elkjs/lib/elk-api';
 import {
   buildLayoutGraph,
-  cutIntoRows,
+  flowEnds,
   footprintRect,
   LARGE_LAYOUT,
+  layoutDrawing,
   layoutPositions,
   needsLayout,
-  ROW_GAP,
   shouldWrap,
   withPositions,
+  type DrawingLayout,
   type Positions,
 } from './layout';
 import { example, exampleNames } from './testing';
 import type { DraftComponent, DraftDocument } from './types';
+import { countCrossings, drawnWires, portPoints, symbolRect } from './wires';
 
 /** tests/cases.py chain(n): shafts joined alternately by flexible shafts and spur gears. */
 function chain(n: number): DraftDocument {
@@ -73,6 +74,110 @@ function at(positions: Positions, id: string): { x: number; y: number } {
   if (!p) throw new Error(`no position for ${id}`);
   return p;
 }
+
+/**
+ * Every route runs at right angles from its port's handle on the symbol to its shaft's outline, for
+ * the positions it was made for.
+ */
+function assertRoutesFit(doc: DraftDocument, { positions, routes }: DrawingLayout): void {
+  const byId = new Map(doc.components.map((c) => [c.id, c]));
+  for (const [id, route] of routes) {
+    const [connector = '', port = ''] = id.split(':');
+    const c = byId.get(connector);
+    const start = c && portPoints(c, at(positions, connector), (k) => positions[k]).get(port);
+    expect(start, id).toBeDefined();
+    if (!c || !start) continue;
+    const shaft = byId.get(start.shaft);
+    expect(route.source).toEqual(at(positions, connector));
+    expect(route.target).toEqual(at(positions, start.shaft));
+    const first = route.points[0];
+    const last = route.points.at(-1);
+    expect(first, id).toEqual(start.point);
+    for (let i = 1; i < route.points.length; i += 1) {
+      const [a, b] = [route.points[i - 1], route.points[i]];
+      expect(Math.min(Math.abs((a?.x ?? 0) - (b?.x ?? 0)), Math.abs((a?.y ?? 0) - (b?.y ?? 0))), `${id} segment ${String(i)}`).toBeLessThan(0.01);
+    }
+    if (!shaft || !last) continue;
+    const r = symbolRect(shaft, at(positions, start.shaft));
+    const onOutline =
+      ((Math.abs(last.x - r.x) < 0.01 || Math.abs(last.x - r.x - r.width) < 0.01) && last.y >= r.y && last.y <= r.y + r.height) ||
+      ((Math.abs(last.y - r.y) < 0.01 || Math.abs(last.y - r.y - r.height) < 0.01) && last.x >= r.x && last.x <= r.x + r.width);
+    expect(onOutline, `${id} ends on the outline of ${shaft.id}`).toBe(true);
+  }
+}
+
+/**
+ * The wire crossings of the presets' Tidy layout before issue 18 (ELK's polyline layout, every
+ * wire a straight line from its port to its shaft; measured at commit 4f7975c).
+ */
+const CROSSINGS_BEFORE: Record<string, number> = {
+  eight_speed_automatic: 2,
+  eight_speed_drivetrain: 4,
+  paper_fig3: 0,
+  ravigneaux: 2,
+  simple_planetary: 0,
+  simpson_three_speed: 3,
+  ten_speed_automatic: 6,
+  ten_speed_drivetrain: 10,
+  ths_ii_drivetrain: 1,
+  ths_ii_power_split: 1,
+};
+
+describe('Tidy layout over the presets (issue 18)', () => {
+  it.each(exampleNames())(
+    '%s: the power flows left to right, the wires run at right angles and cross no more than before',
+    async (name) => {
+      const doc = withoutLayout(example(name));
+      const laid = await layoutDrawing(doc);
+      const { positions, routes } = laid;
+      expect(overlapping(doc, positions)).toEqual([]);
+      // the input shaft (with its torque input) left of every output shaft (with its sensors)
+      const ends = flowEnds(doc);
+      const input = ends.input ?? '';
+      expect(input, 'every preset has an input').not.toBe('');
+      expect(ends.outputs.size, 'every preset has an output').toBeGreaterThan(0);
+      for (const out of ends.outputs) expect(at(positions, input).x, `${input} left of ${out}`).toBeLessThan(at(positions, out).x);
+      const on = (shaft: string, type: string) =>
+        doc.components.filter((c) => c.type === type && portSlots(c)[0]?.value === shaft).map((c) => at(positions, c.id).x);
+      const torques = on(input, 'torque_input');
+      const sensors = [...ends.outputs].flatMap((out) => on(out, 'speed_sensor'));
+      for (const t of torques) for (const s of sensors) expect(t).toBeLessThan(s);
+      // every wire between two boxes has its route, with bends where its ends are not in line
+      const wires = drawnWires(doc, positions, routes);
+      const satellites = new Set(
+        doc.components.filter((c) => ['torque_input', 'speed_sensor', 'ground', 'torsion_sensor'].includes(c.type)).map((c) => c.id),
+      );
+      const between = [...wires.keys()].filter((id) => !satellites.has(id.split(':')[0] ?? ''));
+      expect([...routes.keys()].sort()).toEqual(between.sort());
+      expect([...routes.values()].some((r) => r.points.length > 2)).toBe(true);
+      assertRoutesFit(doc, laid);
+      // the crossings: no more than before (a preset measured before), else than straight lines would have
+      const routed = countCrossings(wires.values());
+      const straight = countCrossings(drawnWires(doc, positions).values());
+      const before = CROSSINGS_BEFORE[name];
+      console.info(`${name}: ${String(routed)} crossings routed (straight lines: ${String(straight)}; before: ${String(before ?? '-')})`);
+      expect(routed).toBeLessThanOrEqual(before ?? straight);
+    },
+    30_000,
+  );
+
+  it('puts the output of a carrier (a left-hand port) right of its planetary set', async () => {
+    // 10-speed: the output is carrier 4; drawn by its port's side it would land left of PS4
+    const doc = withoutLayout(example('ten_speed_automatic'));
+    const { graph } = buildLayoutGraph(doc);
+    const edge = graph.edges?.find((e) => e.id === 'PS4:carrier');
+    expect(`${edge?.sources.join() ?? ''} -> ${edge?.targets.join() ?? ''}`).toBe('PS4.carrier -> output.in');
+    expect(graph.children?.find((c) => c.id === 'output')?.layoutOptions?.['elk.layered.layering.layerConstraint']).toBe('LAST');
+    expect(graph.children?.find((c) => c.id === 'input')?.layoutOptions?.['elk.layered.layering.layerConstraint']).toBe('FIRST');
+    const { positions } = await layoutDrawing(doc);
+    // every planetary set and clutch between the input and the output
+    for (const c of doc.components) {
+      if (c.type !== 'planetary_gear' && c.type !== 'clutch') continue;
+      expect(at(positions, c.id).x, c.id).toBeGreaterThan(at(positions, 'input').x);
+      expect(at(positions, c.id).x, c.id).toBeLessThan(at(positions, 'output').x);
+    }
+  }, 30_000);
+});
 
 describe('automatic layout', () => {
   it('lays a chain out left to right in chain order, connectors between their shafts', async () => {
@@ -132,9 +237,14 @@ describe('automatic layout', () => {
     const n = 300;
     const doc = chain(n);
     expect(buildLayoutGraph(doc).graph.children?.length).toBeGreaterThanOrEqual(LARGE_LAYOUT);
-    const positions = await layoutPositions(doc);
+    const laid = await layoutDrawing(doc);
+    const positions = laid.positions;
     const measures = performance.getEntriesByName('gearspace:layout', 'measure') as PerformanceMeasure[];
     expect((measures.at(-1)?.detail as { runs: number } | undefined)?.runs).toBe(1);
+    // the wires within a row keep ELK's routes (shifted with their row), nothing crosses
+    expect(laid.routes.size).toBeGreaterThan(n * 0.8);
+    assertRoutesFit(doc, laid);
+    expect(countCrossings(drawnWires(doc, positions, laid.routes).values())).toBe(0);
     expect(Object.keys(positions).sort()).toEqual(doc.components.map((c) => c.id).sort());
     expect(overlapping(doc, positions)).toEqual([]);
     const shafts = Array.from({ length: n }, (_, i) => at(positions, `s${i + 1}`));
@@ -180,47 +290,6 @@ describe('automatic layout', () => {
     expect(graph.edges).toHaveLength(2999);
   }, 60_000);
 
-  it('cutIntoRows: rows of equal length from the left, one below the other, shaped like a screen', () => {
-    // a row of 40 layers; layer 7 holds two nodes, one above the other (one centre line)
-    const children: ElkNode[] = Array.from({ length: 40 }, (_, i) => ({
-      id: `n${i}`,
-      x: 12 + 130 * i,
-      y: 40,
-      width: 100,
-      height: 50,
-    }));
-    children.push({ id: 'n7b', x: 12 + 130 * 7 + 20, y: 110, width: 60, height: 30 });
-    const cut = cutIntoRows({ id: 'root', x: 0, y: 0, width: 12 + 130 * 40 - 30 + 12, height: 152, children });
-    const byId = new Map((cut.children ?? []).map((c) => [c.id, c]));
-    const rowYs = [...new Set(Array.from({ length: 40 }, (_, i) => byId.get(`n${i}`)?.y))];
-    expect(rowYs.length).toBeGreaterThan(2);
-    // reading order is the old order, every row starts at the left edge
-    const order = Array.from({ length: 40 }, (_, i) => `n${i}`).sort((a, b) => {
-      const [p, q] = [byId.get(a), byId.get(b)];
-      return (p?.y ?? 0) - (q?.y ?? 0) || (p?.x ?? 0) - (q?.x ?? 0);
-    });
-    expect(order).toEqual(Array.from({ length: 40 }, (_, i) => `n${i}`));
-    for (const y of rowYs) {
-      const xs = (cut.children ?? []).filter((c) => c.y === y).map((c) => c.x ?? 0);
-      expect(Math.min(...xs)).toBe(12);
-    }
-    // the layer stays together, its nodes where they were relative to each other
-    const [a, b] = [byId.get('n7'), byId.get('n7b')];
-    expect((b?.x ?? 0) - (a?.x ?? 0)).toBe(20);
-    expect((b?.y ?? 0) - (a?.y ?? 0)).toBe(70);
-    // rows do not overlap: the next row starts ROW_GAP below the lowest node of the one before
-    const sorted = [...rowYs].sort((p, q) => (p ?? 0) - (q ?? 0));
-    expect((sorted[1] ?? 0) - (sorted[0] ?? 0)).toBeGreaterThanOrEqual(50 + ROW_GAP);
-    expect((cut.width ?? 0) / (cut.height ?? 1)).toBeGreaterThan(1);
-    expect((cut.width ?? 0) / (cut.height ?? 1)).toBeLessThan(2.5);
-  });
-
-  it('wraps only drawings much wider than a large screen', () => {
-    expect(shouldWrap(1845, 90)).toBe(false); // a chain of 8 stays one row
-    expect(shouldWrap(7500, 90)).toBe(true);
-    expect(shouldWrap(3000, 1400)).toBe(false); // wide and high: the 10-speed's shape
-  });
-
   it('is deterministic', async () => {
     const doc = withoutLayout(example('ravigneaux'));
     const first = await layoutPositions(doc);
@@ -242,7 +311,7 @@ describe('automatic layout', () => {
         if (c.type === 'torque_input' || c.type === 'speed_sensor' || c.type === 'ground') {
           // beside its shaft: in its column, just above or below
           expect(Math.abs(me.x - shaft.x), c.id).toBeLessThan(80);
-          expect(Math.abs(me.y - shaft.y), c.id).toBeLessThan(150);
+          expect(Math.abs(me.y - shaft.y), c.id).toBeLessThan(200); // (below its caption)
         } else if (slot.side === 'left') expect(shaft.x, `${c.id} ${slot.key}`).toBeLessThan(me.x);
         else expect(shaft.x, `${c.id} ${slot.key}`).toBeGreaterThan(me.x);
       }

@@ -10,18 +10,34 @@
 //    torsion sensors below a flexible shaft are part of its box;
 //  - a connector's left-hand port is fed by its shaft (edge shaft -> connector), its right-hand
 //    and bottom ports feed theirs (connector -> shaft): the connector lands between the shafts
-//    it joins, and the wires (straight lines from the handle to the shaft) do not cross it;
+//    it joins;
+//  - the power flows left to right, as the Tidy layout button promises (issue 18): the input
+//    shaft (the shift table's, else the first torque input's) is in ELK's first layer, the
+//    output shafts (the shift table's, else the shafts with a sensor or torque input farthest
+//    from the input) in its last, and every wire of theirs points away from the input and
+//    toward the output whatever side its port is on (ELK routes it around the connector);
 //  - the nodes are given in power-flow order (breadth first from the shaft of the first torque
 //    input) and ELK keeps that order where it can, which makes the result deterministic.
 //
 // The result maps back to the canvas positions of every component (node centres, as the canvas
-// uses nodeOrigin [0.5, 0.5]). A drawing too long for one row is cut into rows: by ELK's graph
-// wrapping (a second run), or for a large graph (a chain of hundreds of shafts) by cutIntoRows
-// here, from the first run: ELK takes seconds for each run of a graph that large (issue 17).
+// uses nodeOrigin [0.5, 0.5]) and to the routes of the wires: ELK routes the edges orthogonally
+// (bends at right angles, between the layers), and each ELK edge is one wire, drawn along its
+// route by WireEdge while its two nodes stay where the layout put them. A drawing too long for
+// one row is cut into rows (rows.ts): by ELK's graph wrapping (a second run), or for a large graph
+// (a chain of hundreds of shafts) by cutIntoRows, from the first run: ELK takes seconds for each
+// run of a graph that large (issue 17). The power flow's ends and order: flow.ts.
 import type { ELK, ElkExtendedEdge, ElkNode, ElkPort } from 'elkjs/lib/elk-api';
+import { componentSpec } from './captions';
 import { portSlots, type Side } from './components';
-import { NODE_SIZE, type Rect } from './geometry';
+import { NODE_SIZE, type Point, type Rect } from './geometry';
 import type { ComponentType, DraftComponent, DraftDocument, LayoutEntry } from './types';
+import { flowEnds, flowOrder, targetOf, type FlowEnds } from './flow';
+import { cutIntoRows, shouldWrap, WRAP_OPTIONS } from './rows';
+import { countCrossings, drawnWires, portPoints, reachEnds, symbolRect, type WireRoute, type WireRoutes } from './wires';
+
+export { flowEnds, type FlowEnds } from './flow';
+export { cutIntoRows, ROW_GAP, shouldWrap, WRAP_ASPECT, WRAP_OPTIONS, WRAP_WIDTH } from './rows';
+export { reachEnds } from './wires';
 
 export type Positions = Record<string, { x: number; y: number }>;
 
@@ -31,15 +47,20 @@ const GAP_ROW = 18; // between satellites side by side
 const PORT_LABEL_CHAR = 5.5; // width of a character of a port's short label ("prim", "a", "C")
 const CAPTION_GAP = 5; // the caption starts 5 px below the symbol (styles/canvas.css .gs-node__caption)
 const CAPTION_LOW = 11; // ... 16 px when the node has ports at the bottom
-const ID_LINE = 16;
-const LABEL_LINES = 26; // two lines of 10 px text
-const LABEL_WIDTH = 124;
-const BADGE = 14; // the clutch's "slipping" badge above the symbol
+// The caption's room: its text is at least 9.5 px on screen, so it grows in the drawing when zoomed
+// out, up to 24 px at 40 % zoom (styles/canvas.css); the layout keeps room for it at its largest,
+// so captions never run into their neighbours, whatever the zoom a drawing is fitted at
+const ID_LINE = 28; // 24 px text
+const SPEC_LINE = 28; // a gear's teeth and ratio, a planetary set's teeth, a clutch's state (captions.ts)
+const LABEL_LINES = 56; // two lines
+const LABEL_WIDTH = 150; // the caption box at its widest
+const ID_CHAR = 16.5; // a character of the id (bold 24 px); an id is not cut
+const SPEC_CHAR = 14.5; // ... of the data line (cut at the caption box)
 
 export const ELK_OPTIONS: Record<string, string> = {
   'elk.algorithm': 'layered',
   'elk.direction': 'RIGHT',
-  'elk.edgeRouting': 'POLYLINE',
+  'elk.edgeRouting': 'ORTHOGONAL',
   'elk.layered.spacing.nodeNodeBetweenLayers': '30',
   'elk.spacing.nodeNode': '26',
   'elk.spacing.edgeNode': '14',
@@ -69,16 +90,20 @@ function sideLabels(c: DraftComponent, side: Side): number {
 export function footprint(c: DraftComponent): Footprint {
   const size = NODE_SIZE[c.type];
   const label = typeof c.label === 'string' && c.label !== '';
-  const idWidth = Math.min(LABEL_WIDTH, 7.5 * c.id.length + 8);
-  const captionWidth = label ? LABEL_WIDTH : idWidth;
+  const specText = componentSpec(c);
+  // the id may be wider than the caption box (it is not cut); the data line is cut at the box
+  const idWidth = ID_CHAR * c.id.length + 8;
+  const specWidth = specText === null ? 0 : Math.min(LABEL_WIDTH, SPEC_CHAR * specText.length + 8);
+  const captionWidth = Math.max(label ? LABEL_WIDTH : 0, idWidth, specWidth);
   const bottomPorts = portSlots(c).some((s) => s.side === 'bottom');
   const left = sideLabels(c, 'left');
   const right = sideLabels(c, 'right');
-  const top = c.type === 'clutch' ? BADGE : 0;
+  const top = 0;
   const body = left + size.width + right;
   // the caption is centred on the symbol, which sits off centre when its port labels differ
   const width = Math.max(body, captionWidth + Math.abs(left - right));
-  const captionHeight = CAPTION_GAP + (bottomPorts ? CAPTION_LOW : 0) + ID_LINE + (label ? LABEL_LINES : 0);
+  const captionHeight =
+    CAPTION_GAP + (bottomPorts ? CAPTION_LOW : 0) + ID_LINE + (specText !== null ? SPEC_LINE : 0) + (label ? LABEL_LINES : 0);
   return {
     width,
     height: top + size.height + captionHeight,
@@ -216,6 +241,14 @@ function trailingConnectors(
   return new Map(candidates.filter(([shaft]) => feeds.get(shaft) === 1));
 }
 
+/** A wire as an ELK edge: its connector and shaft, and whether ELK's edge runs from the shaft. */
+export interface LayoutWire {
+  connector: string;
+  port: string;
+  shaft: string;
+  fromShaft: boolean;
+}
+
 /** The ELK ports of a connector whose symbol's top left corner is at (sx, sy) in its box, and its edges. */
 function connectorPorts(
   c: DraftComponent,
@@ -223,6 +256,8 @@ function connectorPorts(
   sy: number,
   byId: ReadonlyMap<string, DraftComponent>,
   trailing: boolean,
+  ends: FlowEnds,
+  wires: Map<string, LayoutWire>,
 ): { ports: ElkPort[]; edges: ElkExtendedEdge[] } {
   const size = NODE_SIZE[c.type];
   const ports: ElkPort[] = [];
@@ -249,58 +284,27 @@ function connectorPorts(
     });
     const target = typeof s.value === 'string' ? byId.get(s.value) : undefined;
     if (target?.type !== 'rigid_shaft' || target.id === c.id) continue;
+    // the shaft of a left-hand port to the left, others to the right; but the input always on
+    // the left and the outputs always on the right (their wires go round the connector)
+    const fromShaft = target.id === ends.input || (s.side === 'left' && !ends.outputs.has(target.id));
+    const id = `${c.id}:${s.key}`;
+    wires.set(id, { connector: c.id, port: s.key, shaft: target.id, fromShaft });
     edges.push(
-      s.side === 'left'
-        ? { id: `${c.id}:${s.key}`, sources: [`${target.id}.out`], targets: [`${c.id}.${s.key}`] }
-        : { id: `${c.id}:${s.key}`, sources: [`${c.id}.${s.key}`], targets: [`${target.id}.in`] },
+      fromShaft
+        ? { id, sources: [`${target.id}.out`], targets: [`${c.id}.${s.key}`] }
+        : { id, sources: [`${c.id}.${s.key}`], targets: [`${target.id}.in`] },
     );
   }
   return { ports, edges };
 }
 
-function targetOf(c: DraftComponent): string | undefined {
-  const slot = portSlots(c)[0];
-  return typeof slot?.value === 'string' ? slot.value : undefined;
-}
-
-/** Rigid shafts in power-flow order: breadth first from the shaft of the first torque input. */
-function flowOrder(doc: DraftDocument): string[] {
-  const byId = new Map(doc.components.map((c) => [c.id, c]));
-  const isShaft = (id: string) => byId.get(id)?.type === 'rigid_shaft';
-  const neighbours = new Map<string, string[]>();
-  for (const c of doc.components) {
-    if (c.type === 'rigid_shaft') continue;
-    const shafts = portSlots(c)
-      .map((s) => s.value)
-      .filter((v): v is string => typeof v === 'string' && isShaft(v));
-    for (const a of shafts) {
-      for (const b of shafts) if (a !== b) neighbours.set(a, [...(neighbours.get(a) ?? []), b]);
-    }
-  }
-  const starts: string[] = [];
-  for (const c of doc.components) {
-    const t = c.type === 'torque_input' ? targetOf(c) : undefined;
-    if (t !== undefined && isShaft(t)) starts.push(t);
-  }
-  for (const c of doc.components) if (c.type === 'rigid_shaft') starts.push(c.id);
-  const seen = new Set<string>();
-  const order: string[] = [];
-  for (const start of starts) {
-    if (seen.has(start)) continue;
-    seen.add(start);
-    const queue = [start];
-    for (let id = queue.shift(); id !== undefined; id = queue.shift()) {
-      order.push(id);
-      for (const n of neighbours.get(id) ?? []) {
-        if (!seen.has(n)) {
-          seen.add(n);
-          queue.push(n);
-        }
-      }
-    }
-  }
-  return order;
-}
+/**
+ * Drawings of this many components or more, not counting the satellites (a chain of 150 shafts;
+ * no preset comes near), are laid out the cheaper way: each ELK run of a graph that large takes
+ * seconds. Their simple connectors ride in their shafts' boxes (trailingConnectors), and a row
+ * too long is cut into rows here (cutIntoRows) rather than laid out a second time by ELK.
+ */
+export const LARGE_LAYOUT = 300;
 
 const ELK_SIDE: Record<Side, string> = { left: 'WEST', right: 'EAST', top: 'NORTH', bottom: 'SOUTH' };
 
@@ -309,6 +313,9 @@ export interface LayoutGraph {
   boxes: Map<string, Box>;
   /** Of LARGE_LAYOUT components or more (not counting satellites): laid out the cheaper way. */
   large: boolean;
+  /** The wires that are ELK edges, by edge id (the canvas edge's id, `<connector>:<port>`). */
+  wires: Map<string, LayoutWire>;
+  ends: FlowEnds;
 }
 
 /** The ELK graph of a document (see the top of this file). */
@@ -360,6 +367,8 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
     ? trailingConnectors(doc, byId, (id) => above.has(id) || below.has(id))
     : new Map<string, DraftComponent>();
   const riding = new Set([...trailing.values()].map((c) => c.id));
+  const ends = flowEnds(doc);
+  const wires = new Map<string, LayoutWire>();
 
   // each footprint once (they take the port slots apart)
   const footprints = new Map<DraftComponent, Footprint>();
@@ -400,25 +409,70 @@ export function buildLayoutGraph(doc: DraftDocument): LayoutGraph {
         });
       }
     } else {
-      const own = connectorPorts(c, sx, sy, byId, false);
+      const own = connectorPorts(c, sx, sy, byId, false, ends, wires);
       ports.push(...own.ports);
       edges.push(...own.edges);
     }
     if (box.trailing) {
       const at = symbolAt(box.trailing);
-      const rides = connectorPorts(box.trailing, at.sx, at.sy, byId, true);
+      const rides = connectorPorts(box.trailing, at.sx, at.sy, byId, true, ends, wires);
       ports.push(...rides.ports);
       edges.push(...rides.edges);
     }
-    children.push({
-      id,
-      width: box.width,
-      height: box.height,
-      ports,
-      layoutOptions: { 'elk.portConstraints': 'FIXED_POS' },
-    });
+    const layoutOptions: Record<string, string> = { 'elk.portConstraints': 'FIXED_POS' };
+    if (id === ends.input) layoutOptions['elk.layered.layering.layerConstraint'] = 'FIRST';
+    else if (ends.outputs.has(id)) layoutOptions['elk.layered.layering.layerConstraint'] = 'LAST';
+    children.push({ id, width: box.width, height: box.height, ports, layoutOptions });
   }
-  return { graph: { id: 'root', layoutOptions: { ...ELK_OPTIONS }, children, edges }, boxes, large };
+  return { graph: { id: 'root', layoutOptions: { ...ELK_OPTIONS }, children, edges }, boxes, large, wires, ends };
+}
+
+/**
+ * The routes of the wires from ELK's answer, each from its port to its shaft, with the node
+ * centres (`positions`) it was routed for. `moved` gives the shift of a node that was moved after
+ * ELK (cutIntoRows): a route is shifted with its nodes, and left out when they moved apart.
+ */
+export function routesFromLayout(
+  layout: LayoutGraph,
+  result: ElkNode,
+  positions: Positions,
+  moved: ReadonlyMap<string, Point> = new Map(),
+): Map<string, WireRoute> {
+  const boxOf = new Map<string, string>();
+  const byId = new Map<string, DraftComponent>();
+  for (const [id, box] of layout.boxes) {
+    for (const m of box.members) {
+      boxOf.set(m.id, id);
+      byId.set(m.id, m);
+    }
+  }
+  const routes = new Map<string, WireRoute>();
+  for (const edge of result.edges ?? []) {
+    const wire = layout.wires.get(edge.id);
+    const sections = edge.sections ?? [];
+    if (!wire || sections.length === 0) continue;
+    const source = positions[wire.connector];
+    const target = positions[wire.shaft];
+    if (!source || !target) continue;
+    const a = moved.get(boxOf.get(wire.connector) ?? '') ?? { x: 0, y: 0 };
+    const b = moved.get(boxOf.get(wire.shaft) ?? '') ?? { x: 0, y: 0 };
+    if (a.x !== b.x || a.y !== b.y) continue;
+    const points: Point[] = [];
+    for (const section of sections) {
+      for (const p of [section.startPoint, ...(section.bendPoints ?? []), section.endPoint]) {
+        points.push({ x: p.x + a.x, y: p.y + a.y });
+      }
+    }
+    if (wire.fromShaft) points.reverse();
+    // ELK ends the route at the box's border; the symbols can lie inside their boxes (a caption
+    // wider than the symbol): on to the port's handle, and on to the shaft's outline
+    const connector = byId.get(wire.connector);
+    const shaft = byId.get(wire.shaft);
+    const port = connector && portPoints(connector, source, (id) => positions[id]).get(wire.port);
+    if (!port || !shaft) continue;
+    routes.set(edge.id, { points: reachEnds(points, port.point, symbolRect(shaft, target)), source, target });
+  }
+  return routes;
 }
 
 /** Canvas positions (node centres) of every component from ELK's answer. */
@@ -466,112 +520,104 @@ function elk() {
   return elkPromise;
 }
 
-/**
- * A drawing this much wider than high (and wider than a large screen) is cut into rows: a chain
- * of 100 shafts in one row cannot be read at any zoom.
- */
-export const WRAP_WIDTH = 2600;
-export const WRAP_ASPECT = 4;
-/** Wrapped drawings aim at the shape of a wide screen (ELK's graph wrapping, width/height). */
-export const WRAP_OPTIONS: Record<string, string> = {
-  'elk.layered.wrapping.strategy': 'MULTI_EDGE',
-  'elk.aspectRatio': '1.6',
-};
-
-/** Does a laid-out drawing of this size read better cut into rows? */
-export function shouldWrap(width: number, height: number): boolean {
-  return width > WRAP_WIDTH && width > WRAP_ASPECT * Math.max(height, 1);
+/** A drawing laid out: the canvas position (node centre) of every component, the routes of its wires. */
+export interface DrawingLayout {
+  positions: Positions;
+  routes: WireRoutes;
 }
 
-/**
- * Drawings of this many components or more, not counting the satellites (a chain of 150 shafts;
- * no preset comes near), are laid out the cheaper way: each ELK run of a graph that large takes
- * seconds. Their simple connectors ride in their shafts' boxes (trailingConnectors), and a row
- * too long is cut into rows here (cutIntoRows) rather than laid out a second time by ELK.
- */
-export const LARGE_LAYOUT = 300;
-/** The vertical gap between the rows that cutIntoRows makes. */
-export const ROW_GAP = 60;
-
-/** The bounds of nodes laid out by ELK. */
-function boundsOf(nodes: readonly ElkNode[]): { left: number; right: number; top: number; bottom: number } {
-  const out = { left: Infinity, right: -Infinity, top: Infinity, bottom: -Infinity };
-  for (const c of nodes) {
-    out.left = Math.min(out.left, c.x ?? 0);
-    out.right = Math.max(out.right, (c.x ?? 0) + (c.width ?? 0));
-    out.top = Math.min(out.top, c.y ?? 0);
-    out.bottom = Math.max(out.bottom, (c.y ?? 0) + (c.height ?? 0));
-  }
-  return out;
-}
-
-/** The nodes of a one-row layout cut into `count` rows of equal length (see cutIntoRows). */
-function cutInto(nodes: readonly ElkNode[], count: number): ElkNode[] {
-  const all = boundsOf(nodes);
-  const length = (all.right - all.left) / count;
-  const rowOf = (c: ElkNode) =>
-    Math.max(0, Math.min(count - 1, Math.floor(((c.x ?? 0) + (c.width ?? 0) / 2 - all.left) / length)));
-  const rows: ElkNode[][] = Array.from({ length: count }, () => []);
-  for (const c of nodes) rows[rowOf(c)]?.push(c);
-  const out: ElkNode[] = [];
-  let y = all.top;
-  for (const row of rows) {
-    if (row.length === 0) continue; // (an empty row takes no room)
-    const b = boundsOf(row);
-    for (const c of row) out.push({ ...c, x: (c.x ?? 0) - b.left + all.left, y: (c.y ?? 0) - b.top + y });
-    y += b.bottom - b.top + ROW_GAP;
+/** How far cutIntoRows moved each node. */
+function shifts(before: ElkNode, after: ElkNode): Map<string, Point> {
+  const was = new Map((before.children ?? []).map((c) => [c.id, c]));
+  const out = new Map<string, Point>();
+  for (const c of after.children ?? []) {
+    const old = was.get(c.id);
+    if (old) out.set(c.id, { x: (c.x ?? 0) - (old.x ?? 0), y: (c.y ?? 0) - (old.y ?? 0) });
   }
   return out;
 }
 
 /**
- * A one-row layout cut into rows that read like lines of text: the nodes keep their places
- * within their row, every row starts at the left, each below the one before, and the number of
- * rows gives the drawing the shape closest to WRAP_OPTIONS' (width / height: elk.aspectRatio).
- * A node goes to the row of its centre, so the nodes of a layer (ELK centres them on one line)
- * stay together.
+ * Drawings of at most this many ELK nodes (every preset) are laid out a few times, with the
+ * options of SMALL_CANDIDATES, and the layout whose wires cross least is kept: ELK's crossing
+ * minimization starts from random orders, and its own count is not that of the routed wires.
  */
-export function cutIntoRows(result: ElkNode): ElkNode {
-  const children = result.children ?? [];
-  if (children.length === 0) return result;
-  const aspect = Number(WRAP_OPTIONS['elk.aspectRatio']);
-  let best: { nodes: ElkNode[]; miss: number } | undefined;
-  for (let count = 1; count <= Math.ceil(Math.sqrt(children.length)) + 1; count += 1) {
-    const nodes = cutInto(children, count);
-    const b = boundsOf(nodes);
-    const miss = Math.abs(Math.log((b.right - b.left) / Math.max(1, b.bottom - b.top) / aspect));
-    if (!best || miss < best.miss) best = { nodes, miss };
+export const SMALL_LAYOUT = 60;
+/**
+ * The options tried on a small drawing, on top of ELK_OPTIONS (measured over the presets, issue 18):
+ * Coffman-Graham layering (layers of bounded width: the connectors of a planetary automatic side
+ * by side rather than one long column), more thorough crossing minimization, a few seeds.
+ */
+export const SMALL_CANDIDATES: readonly Record<string, string>[] = ['1', '2', '3', '4'].map((seed) => ({
+  'elk.layered.layering.strategy': 'COFFMAN_GRAHAM',
+  'elk.layered.crossingMinimization.greedySwitch.type': 'ONE_SIDED',
+  'elk.layered.thoroughness': '30',
+  'elk.randomSeed': seed,
+}));
+
+/** The crossings and the length of a layout's wires (which of two layouts reads better). */
+function wireCost(doc: DraftDocument, drawn: DrawingLayout): { crossings: number; length: number } {
+  const wires = drawnWires(doc, drawn.positions, drawn.routes);
+  let length = 0;
+  for (const points of wires.values()) {
+    for (let i = 1; i < points.length; i += 1) {
+      const [a, b] = [points[i - 1], points[i]];
+      if (a && b) length += Math.abs(b.x - a.x) + Math.abs(b.y - a.y);
+    }
   }
-  const nodes = best?.nodes ?? children;
-  // the padding ELK left around the drawing stays
-  const before = boundsOf(children);
-  const after = boundsOf(nodes);
-  return {
-    ...result,
-    children: nodes,
-    width: after.right + (result.width ?? before.right) - before.right,
-    height: after.bottom + (result.height ?? before.bottom) - before.bottom,
-  };
+  return { crossings: countCrossings(wires.values()), length };
 }
 
 /**
- * Lay the document out with ELK: the canvas position of every component. Along the power flow
- * in one row; a row too long for the screen is cut into rows that read like lines of text
- * (left to right, then the next row from the left). Leaves a performance measure
- * "gearspace:layout" (detail: the number of ELK runs), which benchmarks/editor_open.py reads.
+ * Lay the document out with ELK: the canvas position of every component and the orthogonal
+ * route of every wire between boxes. Along the power flow in one row; a row too long for the
+ * screen is cut into rows that read like lines of text (left to right, then the next row from
+ * the left). Leaves a performance measure "gearspace:layout" (detail: the number of ELK runs),
+ * which benchmarks/editor_open.py reads.
  */
-export async function layoutPositions(doc: DraftDocument): Promise<Positions> {
+export async function layoutDrawing(doc: DraftDocument): Promise<DrawingLayout> {
   const start = performance.now();
-  const done = (positions: Positions, runs: number) => {
-    performance.measure('gearspace:layout', { start, end: performance.now(), detail: { runs } });
-    return positions;
-  };
-  const layout = buildLayoutGraph(doc);
+  let runs = 0;
   const engine = await elk();
-  const result = await engine.layout(layout.graph);
-  if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return done(positionsFromLayout(layout, result), 1);
-  if (layout.large) return done(positionsFromLayout(layout, cutIntoRows(result)), 1);
-  const wrapped = buildLayoutGraph(doc);
-  wrapped.graph.layoutOptions = { ...wrapped.graph.layoutOptions, ...WRAP_OPTIONS };
-  return done(positionsFromLayout(wrapped, await engine.layout(wrapped.graph)), 2);
+  const first = buildLayoutGraph(doc);
+  // each run its own graph (ELK may write into it); the first is built once, a large one takes long
+  const run = async (extra: Record<string, string> = {}, layout = buildLayoutGraph(doc)) => {
+    layout.graph.layoutOptions = { ...layout.graph.layoutOptions, ...extra };
+    runs += 1;
+    return { layout, result: await engine.layout(layout.graph) };
+  };
+  const drawn = (layout: LayoutGraph, result: ElkNode, moved?: Map<string, Point>): DrawingLayout => {
+    const positions = positionsFromLayout(layout, result);
+    return { positions, routes: routesFromLayout(layout, result, positions, moved) };
+  };
+  const done = (out: DrawingLayout) => {
+    performance.measure('gearspace:layout', { start, end: performance.now(), detail: { runs } });
+    return out;
+  };
+  if ((first.graph.children?.length ?? 0) <= SMALL_LAYOUT) {
+    let best: { out: DrawingLayout; cost: { crossings: number; length: number } } | undefined;
+    for (const options of SMALL_CANDIDATES) {
+      const tried = await run(options);
+      if (shouldWrap(tried.result.width ?? 0, tried.result.height ?? 0)) continue;
+      const out = drawn(tried.layout, tried.result);
+      const cost = wireCost(doc, out);
+      const better = !best || cost.crossings < best.cost.crossings;
+      if (better || (cost.crossings === best?.cost.crossings && cost.length < best.cost.length)) best = { out, cost };
+      if (best?.cost.crossings === 0) break; // (none better)
+    }
+    if (best) return done(best.out);
+  }
+  const { layout, result } = await run({}, first);
+  if (!shouldWrap(result.width ?? 0, result.height ?? 0)) return done(drawn(layout, result));
+  if (layout.large) {
+    const cut = cutIntoRows(result);
+    return done(drawn(layout, cut, shifts(result, cut)));
+  }
+  const wrapped = await run(WRAP_OPTIONS);
+  return done(drawn(wrapped.layout, wrapped.result));
+}
+
+/** The canvas positions of layoutDrawing alone. */
+export async function layoutPositions(doc: DraftDocument): Promise<Positions> {
+  return (await layoutDrawing(doc)).positions;
 }

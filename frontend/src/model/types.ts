@@ -168,8 +168,34 @@ export interface TimeResponseRequest {
 /** One row of a shift's sequence: from `time` on, a gear of the shift table (the API names it `mode`) or these engaged clutches. */
 export type ShiftStep = { time: number; mode: string } | { time: number; engaged: string[] };
 
+/** A slip-phase shift's clutch torque magnitude (N·m) over the time since the shift starts (docs/dynamics.md). */
+export type ClutchTorqueProfile =
+  | { kind: 'constant'; value: number }
+  | { kind: 'ramp'; initial?: number; final: number; duration: number }
+  | { kind: 'table'; points: [number, number][] }
+  | { kind: 'fill'; max: number; delay?: number; time_constant: number };
+
+/** A shift with its slip phase: `from` releases its off-going element, the on-coming one slips and locks. */
+export interface SlipRequest {
+  /** a gear of the shift table, or the clutches engaged */
+  from: string | string[];
+  to?: string | string[];
+  oncoming?: string;
+  offgoing?: string;
+  /** s, more than 0 */
+  start: number;
+  clutch_torque: ClutchTorqueProfile;
+  /** the output torque's shaft: a flexible shaft, torsion sensor or rigid shaft */
+  output?: string;
+  /** the engine speed's rigid shaft */
+  engine?: string;
+  uniform_start?: boolean;
+}
+
+/** A shift: a sequence of gears engaged at once, or (`slip`) one shift with its slip phase. */
 export interface ShiftRequest {
-  sequence: ShiftStep[];
+  sequence?: ShiftStep[];
+  slip?: SlipRequest;
   inputs?: Record<string, Signal>;
   t_end?: number;
   points?: number;
@@ -183,6 +209,8 @@ export interface AnalysisRequest {
   frequency_response?: FrequencyResponseRequest | null;
   time_response?: TimeResponseRequest | null;
   shift?: ShiftRequest | null;
+  /** the modes per gear of the shift table (every gear; the damper found by the service) */
+  gears?: { gears?: string[]; damper?: string } | null;
 }
 
 export type AnalysisModeKind = Api.AnalysisModeOut['kind'];
@@ -196,5 +224,10 @@ export type TimeResponse = Api.TimeResponseOut;
 export type ShiftSegment = Api.SegmentOut;
 export type ShiftEvent = Api.EventOut;
 export type ShiftSimulation = Api.ShiftOut;
+/** A slip-phase shift's own results (the answer's `shift.slip`). */
+export type SlipResult = Api.SlipOut;
+/** The modes of one gear of the shift table (the answer's `gears`), and one of its oscillating modes. */
+export type GearModesOut = Api.GearModesOut;
+export type GearModeOut = Api.GearModeOut;
 /** The answer of POST /api/v1/analysis. */
 export type AnalysisAnswer = Omit<Api.AnalysisResponse, 'warnings'> & { warnings: Diagnostic[] };

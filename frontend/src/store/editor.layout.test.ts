@@ -2,10 +2,13 @@
 // Tidy layout is one undo step. The layout itself is faked here (src/model/layout.test.ts tests
 // the real one).
 import { describe, expect, it } from 'vitest';
-import type { Positions } from '../model/layout';
+import { portSlots } from '../model/components';
+import type { DrawingLayout } from '../model/layout';
 import { example } from '../model/testing';
 import type { DraftDocument } from '../model/types';
+import type { WireRoute } from '../model/wires';
 import { AUTOSAVE_KEY } from './editor';
+import { ROUTES_KEY } from './slices/files';
 import { editorSetup, memoryStorage } from './testing';
 
 
@@ -14,11 +17,20 @@ import { editorSetup, memoryStorage } from './testing';
 function controlledLayout() {
   const calls: { doc: DraftDocument; resolve: () => void; reject: () => void }[] = [];
   const layout = (doc: DraftDocument) =>
-    new Promise<Positions>((resolve, reject) => {
+    new Promise<DrawingLayout>((resolve, reject) => {
       calls.push({
         doc,
         resolve: () => {
-          resolve(Object.fromEntries(doc.components.map((c, i) => [c.id, { x: i * 100, y: i * 10 }])));
+          const positions = Object.fromEntries(doc.components.map((c, i) => [c.id, { x: i * 100, y: i * 10 }]));
+          // a route for every wire, straight from centre to centre
+          const routes = new Map<string, WireRoute>();
+          for (const c of doc.components) {
+            for (const slot of portSlots(c)) {
+              const [source, target] = [positions[c.id], typeof slot.value === 'string' ? positions[slot.value] : undefined];
+              if (source && target) routes.set(`${c.id}:${slot.key}`, { points: [source, target], source, target });
+            }
+          }
+          resolve({ positions, routes });
         },
         reject: () => {
           reject(new Error('no layout'));
@@ -28,9 +40,15 @@ function controlledLayout() {
   return { layout, calls };
 }
 
-function setup(storage = memoryStorage()) {
+function setup(storage = memoryStorage(), routesOnOpen = false) {
   const { layout, calls } = controlledLayout();
-  return { ...editorSetup({ storage, validateDelayMs: 1, layout }), calls };
+  return { ...editorSetup({ storage, validateDelayMs: 1, layout, routesOnOpen }), calls };
+}
+
+/** `name` stored where controlledLayout puts it (as if laid out by it). */
+function asLaidOut(name: string): DraftDocument {
+  const doc = example(name);
+  return { ...doc, layout: Object.fromEntries(doc.components.map((c, i) => [c.id, { x: i * 100, y: i * 10 }])) };
 }
 
 function layoutLess(name: string): DraftDocument {
@@ -105,6 +123,31 @@ describe('automatic layout in the store', () => {
     expect(s().history.present).toBe(changed);
   });
 
+  it("keeps Tidy layout's wire routes (not in the document), across a reload, until another drawing is loaded", async () => {
+    const storage = memoryStorage();
+    const { s, calls } = setup(storage);
+    s().loadDocument(example('paper_fig3'));
+    expect(s().wireRoutes.size).toBe(0); // its own positions: no routes
+    const tidy = s().tidyLayout();
+    calls[0]?.resolve();
+    await tidy;
+    const wires = s().edges.map((e) => e.id).sort();
+    expect([...s().wireRoutes.keys()].sort()).toEqual(wires);
+    expect(s().history.present.layout?.[s().nodes[0]?.id ?? '']).toEqual({ x: 0, y: 0 }); // positions only
+    // undo keeps them (they are drawn again once their nodes are back, after redo)
+    s().undo();
+    expect(s().wireRoutes.size).toBe(wires.length);
+    s().redo();
+    // a reload: the routes come back with the autosave
+    const again = setup(storage);
+    expect([...again.s().wireRoutes.keys()].sort()).toEqual(wires);
+    expect(again.s().wireRoutes.get(wires[0] ?? '')).toEqual(s().wireRoutes.get(wires[0] ?? ''));
+    // another drawing: none
+    again.s().loadDocument(example('ravigneaux'));
+    expect(again.s().wireRoutes.size).toBe(0);
+    expect(storage.data[ROUTES_KEY]).toBe('');
+  });
+
   it('lays a restored layout-less autosave out before showing it, without an undo step', async () => {
     const storage = memoryStorage({ [AUTOSAVE_KEY]: JSON.stringify(layoutLess('simple_planetary')) });
     const { s, calls } = setup(storage);
@@ -116,5 +159,47 @@ describe('automatic layout in the store', () => {
     expect(s().history.past).toHaveLength(0);
     const saved = JSON.parse(storage.data[AUTOSAVE_KEY] ?? '{}') as DraftDocument;
     expect(saved.layout).toBeDefined();
+  });
+
+  it('draws the wires of a document opened where the layout would put it along its routes: no undo step, nothing unsaved', async () => {
+    const { s, calls } = setup(memoryStorage(), true);
+    s().loadDocument(asLaidOut('paper_fig3'));
+    const steps = s().history.past.length;
+    expect(s().wireRoutes.size).toBe(0); // until the background layout answers
+    expect(calls).toHaveLength(1);
+    calls[0]?.resolve();
+    await flush();
+    expect([...s().wireRoutes.keys()].sort()).toEqual(s().edges.map((e) => e.id).sort());
+    expect(s().history.past).toHaveLength(steps);
+    expect(s().history.present).toEqual(asLaidOut('paper_fig3'));
+    expect(s().hasUnsavedChanges()).toBe(false);
+  });
+
+  it('keeps step paths when one component is stored elsewhere, or the drawing changed meanwhile', async () => {
+    const { s, calls } = setup(memoryStorage(), true);
+    const moved = asLaidOut('paper_fig3');
+    const first = moved.components[0]?.id ?? '';
+    moved.layout = { ...moved.layout, [first]: { x: 3, y: 0 } };
+    s().loadDocument(moved);
+    calls[0]?.resolve();
+    await flush();
+    expect(s().wireRoutes.size).toBe(0);
+
+    s().loadDocument(asLaidOut('paper_fig3'));
+    s().setMeta({ name: 'renamed' });
+    calls[1]?.resolve();
+    await flush();
+    expect(s().wireRoutes.size).toBe(0);
+  });
+
+  it('draws a restored autosave along the routes when it is where the layout would put it', async () => {
+    const storage = memoryStorage({ [AUTOSAVE_KEY]: JSON.stringify(asLaidOut('simple_planetary')) });
+    const { s, calls } = setup(storage, true);
+    expect(calls).toHaveLength(1);
+    calls[0]?.resolve();
+    await flush();
+    expect(s().wireRoutes.size).toBe(s().edges.length);
+    expect(s().history.past).toHaveLength(0);
+    expect(storage.data[ROUTES_KEY]).not.toBe('');
   });
 });

@@ -50,7 +50,7 @@ describe('editor store', () => {
     const d = doc();
     expect(d.components.find((c) => c.id === 'gear')).toMatchObject({ ports: { primary: 'engine' } });
     expect(d.state_priority).toEqual(['engine', 'w4', 'w5']);
-    expect(d.layout?.engine).toEqual({ x: 150, y: 300 });
+    expect(d.layout?.engine).toEqual(example('paper_fig3').layout?.w1);
     expect(s().renameComponent('w2', 'engine')).toMatch(/already used/);
     expect(s().renameComponent('w2', '2x')).toMatch(/starts with a letter/);
   });

@@ -5,13 +5,13 @@
 import { createStore } from 'zustand/vanilla';
 import { api as defaultApi } from '../api/client';
 import { downloadBlob } from '../download';
-import { layoutPositions } from '../model/layout';
+import { layoutDrawing } from '../model/layout';
 import { requestKind } from './request';
 import { createAnalysisSlice } from './slices/analysis';
 import { createComputeSlice } from './slices/compute';
 import { createDocumentSlice } from './slices/document';
 import { createExportSlice } from './slices/export';
-import { createFilesSlice, layOutStart, startFromAutosave } from './slices/files';
+import { adoptLayoutRoutes, createFilesSlice, layOutStart, startFromAutosave } from './slices/files';
 import { createShiftTableSlice } from './slices/shiftTable';
 import { createValidationSlice } from './slices/validation';
 import { createViewSlice } from './slices/view';
@@ -50,13 +50,15 @@ export function createEditorStore(deps: EditorDeps): EditorStore {
       now,
       validateDelayMs: deps.validateDelayMs ?? 300,
       saveFile: deps.saveFile ?? downloadBlob,
-      layout: deps.layout ?? layoutPositions,
+      layout: deps.layout ?? layoutDrawing,
+      routesOnOpen: deps.routesOnOpen ?? true,
       requests,
       start,
       get,
       set,
     };
     if (start.needsLayout) layOutStart(ctx);
+    else if (start.routes.size === 0) adoptLayoutRoutes(ctx, start.doc);
     return {
       ...createDocumentSlice(ctx)(set, get, store),
       ...createWiringSlice(ctx)(set, get, store),

@@ -54,6 +54,23 @@ describe('shift table in the store', () => {
     expect('shift_table' in doc()).toBe(false);
   });
 
+  it('edit mode: off at first and for every loaded document, on with Add gear, not part of the document', () => {
+    const { s, doc } = setup();
+    s().loadDocument(eightSpeed());
+    expect(s().shiftTableEditing).toBe(false);
+    const steps = s().history.past.length;
+    s().setShiftTableEditing(true);
+    expect(s().shiftTableEditing).toBe(true);
+    expect(s().history.past.length).toBe(steps); // no undo step, no change of the document
+    expect(s().hasUnsavedChanges()).toBe(false);
+    s().setShiftTableEditing(false);
+    s().addGear();
+    expect(s().shiftTableEditing).toBe(true); // the new row's cells are to be ticked
+    expect(doc().shift_table?.modes).toHaveLength(3);
+    s().loadDocument(eightSpeed());
+    expect(s().shiftTableEditing).toBe(false);
+  });
+
   it('typing a name is one undo step', () => {
     const { s, doc } = setup();
     s().loadDocument(eightSpeed());

@@ -36,6 +36,8 @@ export function editorSetup<S extends StorageLike = MemoryStorage>(
   const storage = deps.storage ?? (memoryStorage() as StorageLike as S);
   const store = createEditorStore({
     validateDelayMs: 300,
+    // no background layout of every document a test opens (editor.layout.test.ts tests it)
+    routesOnOpen: false,
     saveFile: (blob, name) => files.push({ name, blob, text: blob.text() }),
     ...deps,
     api,
@@ -257,9 +259,9 @@ export function fakeAnalysisAnswer(request: AnalysisRequest): AnalysisAnswer {
         outputs: Object.fromEntries(outputs.map((y) => [y.id, [1, 1, 1]])),
         states: Object.fromEntries(states.map((x) => [x.id, [100, 90, 80]])),
         segments: [],
-        events: sh.sequence.slice(1).map((row, i) => ({
+        events: (sh.sequence ?? []).slice(1).map((row, i) => ({
           time: row.time,
-          from: 'mode' in (sh.sequence[i] ?? {}) ? (sh.sequence[i] as { mode: string }).mode : null,
+          from: 'mode' in (sh.sequence?.[i] ?? {}) ? (sh.sequence?.[i] as { mode: string }).mode : null,
           to: 'mode' in row ? row.mode : null,
           applied: [],
           released: [],
@@ -278,6 +280,37 @@ export function fakeAnalysisAnswer(request: AnalysisRequest): AnalysisAnswer {
     frequency_response,
     time_response,
     shift,
+    gears: request.gears ? fakeGearModes(doc) : null,
     warnings: [],
   };
+}
+
+/**
+ * The fake modes per gear: the n-th gear of the table of ratio 4 / n, a shuffle at 2 n Hz (half the strain
+ * energy in the first flexible shaft) and a damper mode at 20 Hz.
+ */
+export function fakeGearModes(doc: DraftDocument): NonNullable<AnalysisAnswer['gears']> {
+  const spring = doc.components.find((c) => c.type === 'flexible_shaft')?.id ?? null;
+  const mode = (hz: number, zeta: number) => ({
+    eigenvalue: { re: -zeta * 2 * Math.PI * hz, im: 2 * Math.PI * hz * Math.sqrt(1 - zeta * zeta) },
+    frequency_hz: hz,
+    damped_frequency_hz: hz * Math.sqrt(1 - zeta * zeta),
+    damping_ratio: zeta,
+    dominant: [],
+    spring,
+    strain_energy: spring === null ? [] : [{ shaft: spring, share: 0.5 }],
+  });
+  return (doc.shift_table?.modes ?? []).map((g, i) => ({
+    gear: g.name,
+    engaged: g.engaged,
+    status: 'gear' as const,
+    ratio: 4 / (i + 1),
+    ratio_exact: null,
+    modes: [mode(2 * (i + 1), 0.02), mode(20, 0.1)],
+    real_modes: 1,
+    rigid_modes: 0,
+    shuffle: 0,
+    damper: spring,
+    damper_mode: 1,
+  }));
 }

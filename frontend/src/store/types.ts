@@ -3,7 +3,8 @@
 import type { StateCreator, StoreApi } from 'zustand/vanilla';
 import type { Api } from '../api/client';
 import type { Graph } from '../model/document';
-import type { Positions } from '../model/layout';
+import type { DrawingLayout } from '../model/layout';
+import type { WireRoutes } from '../model/wires';
 import type { DraftDocument } from '../model/types';
 import type { RequestKind } from './request';
 import type { AnalysisSlice } from './slices/analysis';
@@ -41,8 +42,14 @@ export interface EditorDeps {
   validateDelayMs?: number;
   /** How a downloaded file is saved (the browser's download by default). */
   saveFile?: (blob: Blob, fileName: string) => void;
-  /** The automatic layout (ELK by default): canvas positions of a document's components. */
-  layout?: (doc: DraftDocument) => Promise<Positions>;
+  /** The automatic layout (ELK by default): canvas positions of a document's components, routes of its wires. */
+  layout?: (doc: DraftDocument) => Promise<DrawingLayout>;
+  /**
+   * Lay a small drawing opened with its own positions (a preset, a file, the autosave) out in the
+   * background and draw its wires along the routes when its positions are the layout's (true by
+   * default; the store tests' editorSetup turns it off unless they test it).
+   */
+  routesOnOpen?: boolean;
 }
 
 /** The kinds of request of the editor (one run of each at a time). */
@@ -63,6 +70,8 @@ export interface EditorStart {
   doc: DraftDocument;
   /** The drawing's graph (hidden until laid out when the document has no positions). */
   graph: Graph;
+  /** The wire routes of the last automatic layout, kept beside the autosave. */
+  routes: WireRoutes;
   needsLayout: boolean;
   savedFingerprint: string | null;
   unreadable: UnreadableAutosave | null;
@@ -75,7 +84,8 @@ export interface EditorContext {
   readonly now: () => number;
   readonly validateDelayMs: number;
   readonly saveFile: (blob: Blob, fileName: string) => void;
-  readonly layout: (doc: DraftDocument) => Promise<Positions>;
+  readonly layout: (doc: DraftDocument) => Promise<DrawingLayout>;
+  readonly routesOnOpen: boolean;
   readonly requests: EditorRequests;
   readonly start: EditorStart;
   readonly get: () => EditorState;

@@ -30,7 +30,9 @@ router = service_router()
     "response (step, impulse, or a simulation with a signal per input: constant, step, ramp, sine, table; "
     "exact first-order-hold discretization) and a shift (a simulation through a sequence of modes of the "
     "shift table: at each switch the generalized momentum of the new coordinates is kept, M_q,new q+ = "
-    "J_x,new^T M_bar x-, and the kinetic energy lost is reported). Each part is optional; limits: 5,000 "
+    "J_x,new^T M_bar x-, and the kinetic energy lost is reported) and the modes per gear (each gear of the shift "
+    "table: its ratio, its oscillating modes with the share of strain energy in each flexible shaft, the shuffle "
+    "(the lowest one) and the damper mode). Each part is optional; limits: 5,000 "
     "frequencies, 20,000 time samples, 64 switches.",
 )
 async def analysis_endpoint(body: BodyDep, computations: ComputationsDep, settings: SettingsDep) -> Response:
@@ -43,7 +45,7 @@ async def analysis_endpoint(body: BodyDep, computations: ComputationsDep, settin
         problems = "; ".join(f"{'.'.join(str(p) for p in e['loc']) or 'body'}: {e['msg']}" for e in exc.errors()[:8])
         raise ApiError(ErrorCode.INVALID_REQUEST, f"Invalid analysis request: {problems}") from None
     topology = await body.checked(asked.topology)
-    options = asked.model_dump(exclude={"topology"}, mode="json")
+    options = asked.model_dump(exclude={"topology"}, mode="json", by_alias=True)  # shift.slip.from
     result = await computations.answer(
         "analysis", topology, {"options": options}, options=json.dumps(options, sort_keys=True)
     )

@@ -31,12 +31,17 @@ def read_layout(reader: Reader, raw: object) -> dict[str, dict[str, Any]]:
         if not isinstance(key, str):  # a dict document's key (JSON's are always text)
             reader.err(Code.INVALID_LAYOUT, f"The layout key {key!r:.80} is not a component id.", path="/layout")
             continue
-        path = pointer("layout", key)
         if not ID_PATTERN.fullmatch(key) or len(key) > MAX_ID_LENGTH:
-            reader.err(Code.INVALID_LAYOUT, f"The layout key {key[:80]!r} is not a component id.", path=path)
+            reader.err(
+                Code.INVALID_LAYOUT, f"The layout key {key[:80]!r} is not a component id.", path=pointer("layout", key)
+            )
             continue
-        if not isinstance(entry, dict) or not all(_is_coordinate(entry.get(axis)) for axis in ("x", "y")):
-            reader.err(Code.INVALID_LAYOUT, f"The layout of '{key}' must be an object with numeric x and y.", path=path)
+        if not isinstance(entry, dict) or not (_is_coordinate(entry.get("x")) and _is_coordinate(entry.get("y"))):
+            reader.err(
+                Code.INVALID_LAYOUT,
+                f"The layout of '{key}' must be an object with numeric x and y.",
+                path=pointer("layout", key),
+            )
             continue
         out[key] = {k: _plain_number(v) if k in ("x", "y") else v for k, v in entry.items()}
     return out
@@ -44,6 +49,8 @@ def read_layout(reader: Reader, raw: object) -> dict[str, dict[str, Any]]:
 
 def _is_coordinate(value: object) -> bool:
     """A number that is a finite float (a layout position)."""
+    if type(value) is float:  # the common case, from JSON
+        return math.isfinite(value)
     if not is_number(value):
         return False
     assert isinstance(value, numbers.Real)

@@ -64,12 +64,19 @@ def is_number(value: object) -> bool:
     >>> [is_number(v) for v in (True, np.bool_(True), "1", 1j, None)]
     [False, False, False, False, False]
     """
+    if type(value) in _PLAIN_NUMBERS:  # JSON's numbers: skip the slower ABC check
+        return True
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+_PLAIN_NUMBERS = (int, float)
 
 
 def is_finite(value: RealNumber) -> bool:
     """Not infinite, not NaN. Integers and fractions always are (and may be too large for a float)."""
-    if isinstance(value, numbers.Rational):
+    if type(value) is float:
+        return math.isfinite(value)
+    if type(value) is int or isinstance(value, numbers.Rational):
         return True
     if isinstance(value, np.floating):
         return bool(np.isfinite(value))
@@ -107,6 +114,8 @@ def exact(value: RealNumber) -> sympy.Rational:
     >>> exact(fractions.Fraction(1, 3)), exact(2.5e-3)
     (1/3, 1/400)
     """
+    if type(value) is float:
+        return sympy.Rational(repr(value))
     if isinstance(value, numbers.Integral):
         return sympy.Integer(int(value))
     if isinstance(value, numbers.Rational):

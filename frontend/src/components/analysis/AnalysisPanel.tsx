@@ -3,14 +3,17 @@
 // input/output pair, the step (impulse) response, and a shift simulated through the shift table's modes.
 import { useEffect, useMemo } from 'react';
 import { analysisKeys, bodePlots, shiftPlot, timePlot } from '../../model/analysis';
+import { slipPlots } from '../../model/slipPlots';
 import { useEditor } from '../../store/hooks';
 import { Plot } from '../Plot';
 import { DiagnosticList } from '../ProblemsPanel';
 import { RequestFailure } from '../request/RequestFailure';
 import { RequestStatus } from '../request/RequestStatus';
+import { GearModes } from './GearModes';
 import { ModeTable } from './ModeTable';
 import { Settings } from './Settings';
 import { ShiftEvents } from './ShiftEvents';
+import { SlipFigures } from './SlipFigures';
 
 /** The pause after the tab opens (or the drawing changes) before the drawing is analysed by itself. */
 const AUTO_ANALYZE_MS = 400;
@@ -35,9 +38,10 @@ export function AnalysisPanel() {
   const plots = useMemo(() => {
     if (!answer) return null;
     return {
-      bode: answer.frequency_response ? bodePlots(answer.frequency_response) : null,
+      bode: answer.frequency_response ? bodePlots(answer.frequency_response, answer) : null,
       time: answer.time_response ? timePlot(answer.time_response, answer) : null,
       shift: answer.shift ? shiftPlot(answer.shift, answer) : null,
+      slip: answer.shift ? slipPlots(answer.shift) : [],
     };
   }, [answer]);
 
@@ -127,6 +131,7 @@ export function AnalysisPanel() {
       {answer && plots ? (
         <div className={`gs-analysis__grid${running ? ' gs-results__dim' : ''}`}>
           <ModeTable stale={modelStale} />
+          <GearModes docName={docName} />
           {plots.bode ? (
             <>
               <Plot spec={plots.bode[0]} docName={docName} syncKey="gs-bode" />
@@ -134,6 +139,14 @@ export function AnalysisPanel() {
             </>
           ) : null}
           {plots.time ? <Plot spec={plots.time} docName={docName} /> : null}
+          {plots.slip.length > 0 ? (
+            <>
+              <SlipFigures />
+              {plots.slip.map((spec) => (
+                <Plot key={spec.id} spec={spec} docName={docName} syncKey="gs-slip" wide />
+              ))}
+            </>
+          ) : null}
           {plots.shift ? (
             <>
               <Plot spec={plots.shift} docName={docName} wide />

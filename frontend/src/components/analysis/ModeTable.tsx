@@ -40,8 +40,11 @@ export function ModeTable({ stale }: { stale: boolean }) {
             <tr>
               <th scope="col">#</th>
               <th scope="col">Kind</th>
-              <th scope="col" title="Undamped natural frequency |λ| / 2π">
+              <th scope="col" title="Undamped natural frequency |λ| / 2π of an oscillating mode (a real mode has none: its τ)">
                 f (Hz)
+              </th>
+              <th scope="col" title="Time constant −1 / Re λ: the time the mode takes to decay to 1/e">
+                τ (s)
               </th>
               <th scope="col" title="−Re λ / |λ|">
                 ζ
@@ -71,8 +74,11 @@ export function ModeTable({ stale }: { stale: boolean }) {
                   <td>
                     <span className={`gs-analysis__kind gs-analysis__kind--${r.kind}`}>{r.kind}</span>
                   </td>
-                  <td className="gs-shift__num" title={r.detail}>
+                  <td className="gs-shift__num" title={r.detail} data-col="frequency">
                     {r.frequency}
+                  </td>
+                  <td className="gs-shift__num" title={r.detail} data-col="time-constant">
+                    {r.timeConstant}
                   </td>
                   <td className="gs-shift__num">{r.damping}</td>
                   <td>
@@ -92,7 +98,7 @@ export function ModeTable({ stale }: { stale: boolean }) {
         {stale
           ? 'The drawing changed since this analysis: its modes are not drawn on it (press Analyze).'
           : selected
-            ? `Mode ${String(selected.index + 1)} (${selected.kind}, ${selected.frequency} Hz) on the canvas: each shaft's halo and bar show |shape|${view.animate ? ', swinging with its phase' : ''}.`
+            ? `Mode ${String(selected.index + 1)} (${selected.kind}, ${selected.summary}) on the canvas: each shaft's halo and bar show |shape|${view.animate ? ', swinging with its phase' : ''}.`
             : 'Select a mode to see its shape on the canvas.'}
       </p>
     </section>

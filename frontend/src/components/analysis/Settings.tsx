@@ -1,14 +1,17 @@
 import { useMemo, useState } from 'react';
 import { defaultShift, formatNumber, torqueInputs, type AnalysisOptions } from '../../model/analysis';
 import { useEditor } from '../../store/hooks';
+import { defaultSlip, engineInput, slipText } from '../../model/slipShift';
 import { NumberField } from './NumberField';
 import { ShiftForm } from './ShiftForm';
+import { SlipShiftForm } from './SlipShiftForm';
 
 /** The settings in one line (the summary of the folded settings). */
 function settingsText(options: AnalysisOptions, input: string): string {
   const time = `${options.timeKind} response to ${input || 'the first input'} for ${formatNumber(options.timeEnd)} s`;
   const shift = options.shift;
   if (!shift) return `${time}; no shift`;
+  if (shift.slip) return `${time}; ${slipText(shift.slip)}, ${formatNumber(shift.tEnd)} s`;
   const rows = shift.rows.map((r) => r.mode ?? 'drawing').join(' → ');
   return `${time}; shift ${rows} in ${formatNumber(shift.tEnd)} s`;
 }
@@ -103,6 +106,39 @@ export function Settings() {
             </label>
           </legend>
           {options.shift ? (
+            <label className="gs-analysis__field">
+              <span>Kind</span>
+              <select
+                className="gs-select"
+                aria-label="Kind of shift"
+                value={options.shift.slip ? 'slip' : 'sequence'}
+                data-testid="shift-kind"
+                onChange={(e) => {
+                  const shift = options.shift ?? defaultShift(present);
+                  if (e.target.value !== 'slip') {
+                    setOptions({ shift: { ...shift, slip: null } });
+                    return;
+                  }
+                  const slip = defaultSlip(present);
+                  const engine = engineInput(present, slip);
+                  const inputs = engine !== null && !shift.inputs[engine] ? { ...shift.inputs, [engine]: 150 } : shift.inputs;
+                  setOptions({ shift: { ...shift, slip, inputs, tEnd: Math.max(shift.tEnd, 2), initialSpeed: 200 } });
+                }}
+              >
+                <option value="sequence">gears engaged at once (a sequence)</option>
+                <option value="slip">one shift with its slip phase</option>
+              </select>
+            </label>
+          ) : null}
+          {options.shift?.slip ? (
+            <SlipShiftForm
+              shift={options.shift}
+              slip={options.shift.slip}
+              onShift={(shift) => {
+                setOptions({ shift });
+              }}
+            />
+          ) : options.shift ? (
             <ShiftForm
               shift={options.shift}
               onShift={(shift) => {

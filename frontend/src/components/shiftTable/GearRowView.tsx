@@ -10,7 +10,9 @@ function fromControl(e: MouseEvent<HTMLElement> | KeyboardEvent<HTMLElement>): b
 /**
  * One gear as a row, in the shift table and in the gears found alike: its name, a cell per shift
  * element (engaged ● / open ○), the analysis' figures and its buttons. A click on the row or
- * Enter applies the gear to the drawing; the row the drawing is in is marked current.
+ * Enter applies the gear to the drawing; the row the drawing is in is marked current. The cells are
+ * buttons that edit the gear only while the table is edited (`onToggle`): otherwise a click on a dot
+ * is a click on the row, and a user picking a row never changes the table by mistake.
  */
 export function GearRowView({
   row,
@@ -22,6 +24,7 @@ export function GearRowView({
   onApply,
   other = false,
   step = true,
+  dotHint = '',
   children,
 }: {
   row: GearRow;
@@ -31,8 +34,13 @@ export function GearRowView({
   title: string;
   /** the row's heading cell: a name field (the table), else the name as text (the gears found) */
   heading?: ReactNode;
-  /** given (the table), each cell is a button that engages or opens its element; else a dot */
+  /**
+   * given (the table in edit mode), each cell is a button that engages or opens its element; else a
+   * dot, and a click on it applies the row like the rest of the row
+   */
   onToggle?: (element: string) => void;
+  /** the title of a dot (not in edit mode): how to change it */
+  dotHint?: string;
   onApply: () => void;
   /** status other than gear (the gears found): shown paler */
   other?: boolean;
@@ -84,7 +92,7 @@ export function GearRowView({
             </button>
           </td>
         ) : (
-          <td key={el.id} className="gs-shift__cell" title={`${el.title} ${on ? 'engaged' : 'open'}`}>
+          <td key={el.id} className="gs-shift__cell" data-element={el.id} title={`${el.title} ${on ? 'engaged' : 'open'}${dotHint}`}>
             <span className={`gs-shift__dot${on ? ' gs-shift__dot--on' : ''}`}>{on ? '●' : '○'}</span>
           </td>
         );

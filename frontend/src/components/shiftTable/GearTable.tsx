@@ -5,7 +5,11 @@ import { GearName } from './GearName';
 import { GearRowView } from './GearRowView';
 import { TableHead } from './TableHead';
 
-/** The document's shift table: a row per gear, each cell a button, Apply and ✕ per row. */
+/**
+ * The document's shift table: a row per gear, Apply per row. In edit mode ("Edit table") each cell is a
+ * button that engages or opens its element, the names are fields and each row has its ✕; otherwise the
+ * cells are dots and a click anywhere on a row applies it.
+ */
 export function GearTable({
   table,
   rows,
@@ -22,9 +26,14 @@ export function GearTable({
 }) {
   const toggle = useEditor((s) => s.toggleShiftElement);
   const removeGear = useEditor((s) => s.removeGear);
+  const editing = useEditor((s) => s.shiftTableEditing);
   return (
     <div className="gs-shift__scroll">
-      <table className="gs-table gs-shift__table" aria-label="Shift table">
+      <table
+        className={`gs-table gs-shift__table${editing ? ' gs-shift__table--editing' : ''}`}
+        aria-label="Shift table"
+        data-editing={editing ? 'true' : 'false'}
+      >
         <TableHead elements={elements} last="Apply or delete" />
         <tbody>
           {table.modes.map((gear, index) => {
@@ -40,12 +49,18 @@ export function GearTable({
                 title={
                   current
                     ? "The drawing's clutches are engaged as in this gear"
-                    : 'Click, or Enter, to apply this gear to the drawing and compute its model'
+                    : editing
+                      ? 'Click (beside the cells), or Enter, to apply this gear to the drawing and compute its model'
+                      : 'Click, or Enter, to apply this gear to the drawing and compute its model'
                 }
-                heading={<GearName table={table} index={index} name={gear.name} />}
-                onToggle={(element) => {
-                  toggle(index, element);
-                }}
+                heading={editing ? <GearName table={table} index={index} name={gear.name} /> : <span className="gs-shift__gear">{gear.name}</span>}
+                {...(editing
+                  ? {
+                      onToggle: (element: string) => {
+                        toggle(index, element);
+                      },
+                    }
+                  : { dotHint: ' (Edit table to change it)' })}
                 onApply={() => {
                   onApply(gear);
                 }}
@@ -61,17 +76,19 @@ export function GearTable({
                 >
                   Apply
                 </button>
-                <button
-                  type="button"
-                  className="gs-icon-button gs-button--danger"
-                  aria-label={`Delete gear ${gear.name}`}
-                  title={`Delete gear ${gear.name}`}
-                  onClick={() => {
-                    removeGear(index);
-                  }}
-                >
-                  ✕
-                </button>
+                {editing ? (
+                  <button
+                    type="button"
+                    className="gs-icon-button gs-button--danger"
+                    aria-label={`Delete gear ${gear.name}`}
+                    title={`Delete gear ${gear.name}`}
+                    onClick={() => {
+                      removeGear(index);
+                    }}
+                  >
+                    ✕
+                  </button>
+                ) : null}
               </GearRowView>
             );
           })}

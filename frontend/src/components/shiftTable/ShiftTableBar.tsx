@@ -1,5 +1,6 @@
-// The Shift table tab's bar: input and output, the further shafts reported, Add gear, Analyze,
-// Find all gears, the analysis running (with Cancel) and the spread.
+// The Shift table tab's bar: input and output, the further shafts reported, Edit table (the edit
+// mode of the table's cells, names and ✕), Add gear, Analyze, Find all gears, the analysis running
+// (with Cancel) and the spread.
 import type { Shown } from '../../model/shiftTable';
 import type { ShiftTable } from '../../model/types';
 import { useEditor } from '../../store/hooks';
@@ -82,6 +83,8 @@ export function ShiftTableBar({
 }) {
   const analysis = useEditor((s) => s.shiftTableAnalysis);
   const addGear = useEditor((s) => s.addGear);
+  const editing = useEditor((s) => s.shiftTableEditing);
+  const setEditing = useEditor((s) => s.setShiftTableEditing);
   const analyze = useEditor((s) => s.analyzeShiftTable);
   const cancel = useEditor((s) => s.cancelShiftTable);
   const running = analysis.status === 'running';
@@ -92,11 +95,27 @@ export function ShiftTableBar({
       <AlsoReport table={table} shafts={shafts} />
       <button
         type="button"
+        className={`gs-button gs-button--small gs-shift__edit${editing ? ' gs-shift__edit--on' : ''}`}
+        aria-pressed={editing}
+        disabled={!table || table.modes.length === 0}
+        onClick={() => {
+          setEditing(!editing);
+        }}
+        title={
+          editing
+            ? 'Editing the table: a cell engages or opens its element in that gear. Press again to stop editing'
+            : "Edit the table's cells, gear names and rows (a row click applies a gear, it never edits it)"
+        }
+      >
+        Edit table
+      </button>
+      <button
+        type="button"
         className="gs-button gs-button--small"
         onClick={() => {
           addGear();
         }}
-        title="A new gear (row) with every element open: tick the ones engaged in it"
+        title="A new gear (row) with every element open, the table in edit mode: tick the ones engaged in it"
       >
         Add gear
       </button>

@@ -60,6 +60,7 @@ export function ShiftTablePanel() {
   const analysis = useEditor((s) => s.shiftTableAnalysis);
   const apply = useEditor((s) => s.applyGear);
   const analyze = useEditor((s) => s.analyzeShiftTable);
+  const editing = useEditor((s) => s.shiftTableEditing);
 
   const table = present.shift_table;
   const elements = useMemo(() => shiftElements(present.components), [present]);
@@ -134,6 +135,12 @@ export function ShiftTablePanel() {
         <DiagnosticList diagnostics={answer.warnings} doc={present} label="Analysis warnings" />
       ) : null}
       <ModelStatus />
+      {editing && table && table.modes.length > 0 ? (
+        <p className="gs-notice gs-shift__editing" data-testid="shift-table-editing">
+          Editing the table: a cell engages (●) or opens (○) its element in that gear, the names and ✕ edit the rows
+          (each edit one undo step). Press <strong>Edit table</strong> again when done.
+        </p>
+      ) : null}
       {table && table.modes.length > 0 ? (
         <GearTable table={table} rows={rows} elements={elements} inDrawing={inDrawing} onApply={applyGear} />
       ) : (

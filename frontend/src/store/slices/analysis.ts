@@ -7,7 +7,7 @@ import {
   analysisRequest,
   DEFAULT_ANALYSIS_OPTIONS,
   modeMarks,
-  optionsProblem,
+  requestProblem,
   stateKinds,
   type AnalysisOptions,
   type ModeMark,
@@ -77,7 +77,7 @@ export const createAnalysisSlice: SliceCreator<AnalysisSlice> = (ctx) => (set, g
     const options = get().analysisOptions;
     const doc = get().history.present;
     const keys = analysisKeys(doc, options);
-    const problem = optionsProblem(options);
+    const problem = requestProblem(doc, options);
     if (problem !== null) {
       const failed: AnalysisState = {
         ...get().analysis,

@@ -7,6 +7,7 @@ import type { DraftDocument, ModelResponse } from '../../model/types';
 import { runningState, runRequest, type RequestState } from '../request';
 import type { SliceCreator } from '../types';
 import { refusedForPendingInputs } from './validation';
+import { clearMessage } from './view';
 
 export interface ComputeState extends RequestState {
   result?: ModelResponse;
@@ -52,6 +53,9 @@ export const createComputeSlice: SliceCreator<ComputeSlice> = (ctx) => (set, get
   includeSymbolic: true,
 
   runCompute: async () => {
+    // Compute is the next action: an earlier message (a refusal since fixed, an info) is gone; its
+    // outcome is shown in the results (a refusal in the message bar again)
+    clearMessage(ctx);
     if (refusedForPendingInputs(ctx, 'Not computed')) return;
     const doc = get().history.present;
     const previous = get().compute;

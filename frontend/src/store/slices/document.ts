@@ -26,22 +26,29 @@ import {
   type WireEdge,
 } from '../../model/document';
 import * as hist from '../../model/history';
-import type { Positions } from '../../model/layout';
+import type { DrawingLayout } from '../../model/layout';
 import { moveState, placeState } from '../../model/priority';
 import { renamePending } from '../../model/inputs';
 import { cleanShiftTable, renameInShiftTable } from '../../model/shiftTable';
 import { makeAllSymbolic } from '../../model/symbolic';
+import type { WireRoutes } from '../../model/wires';
 import type { ComponentType, DraftComponent, DraftDocument } from '../../model/types';
 import type { EditorContext, SliceCreator } from '../types';
 import { dropStaleModeMarks } from './analysis';
-import { autosave } from './files';
+import { autosave, keepRoutes } from './files';
 import { prunePendingInputs, refreshSeverity, scheduleValidation } from './validation';
+import { clearMessage } from './view';
 
 export interface DocumentSlice {
   nodes: GearNode[];
   edges: WireEdge[];
   meta: DocumentMeta;
   history: hist.History<DraftDocument>;
+  /**
+   * The routes of the last automatic layout by wire id (not part of the document): a wire is drawn
+   * along its route while its two nodes are where the layout put them (WireEdge), else as a step path.
+   */
+  wireRoutes: WireRoutes;
 
   onNodesChange: (changes: NodeChange<GearNode>[]) => void;
   onEdgesChange: (changes: EdgeChange<WireEdge>[]) => void;
@@ -75,7 +82,10 @@ function selectedEdgeIds(edges: readonly WireEdge[]): Set<string> {
   return new Set(edges.filter((e) => e.selected).map((e) => e.id));
 }
 
-/** Record the graph as the new document: undo step, autosave, validation. */
+/**
+ * Record the graph as the new document: undo step, autosave, validation. A change of the document is
+ * the next action: the message of the one before is cleared (an action that reports sets its own after).
+ */
 export function commitGraph(ctx: EditorContext, nodes: GearNode[], meta: DocumentMeta, mergeKey?: string): void {
   const { get, set } = ctx;
   const doc = graphToDocument(nodes, meta);
@@ -83,6 +93,7 @@ export function commitGraph(ctx: EditorContext, nodes: GearNode[], meta: Documen
   if (mergeKey !== undefined) options.key = mergeKey;
   const history = hist.commit(get().history, doc, options);
   set({ nodes, meta, edges: edgesFromNodes(nodes, selectedEdgeIds(get().edges)), history });
+  clearMessage(ctx);
   dropStaleModeMarks(ctx);
   prunePendingInputs(ctx);
   autosave(ctx, history.present);
@@ -107,6 +118,7 @@ function showDocument(ctx: EditorContext, doc: DraftDocument, history: hist.Hist
   const graph = documentToGraph(doc);
   const nodes = reconcile(ctx.get().nodes, graph.nodes, true);
   ctx.set({ nodes, edges: edgesFromNodes(nodes), meta: graph.meta, history });
+  clearMessage(ctx);
   prunePendingInputs(ctx);
   autosave(ctx, doc);
   scheduleValidation(ctx, doc);
@@ -117,6 +129,7 @@ export const createDocumentSlice: SliceCreator<DocumentSlice> = (ctx) => (set, g
   edges: ctx.start.graph.edges,
   meta: ctx.start.graph.meta,
   history: hist.createHistory(ctx.start.doc),
+  wireRoutes: ctx.start.routes,
 
   onNodesChange: (changes) => {
     const kept = changes.filter((c) => c.type !== 'remove');
@@ -160,16 +173,19 @@ export const createDocumentSlice: SliceCreator<DocumentSlice> = (ctx) => (set, g
       );
     const position = { x: Math.round(at.x), y: Math.round(at.y) };
     let component = createComponent(type, id);
+    let refused: string | null = null;
     if (where.connectTo) {
       const { port, shaft } = where.connectTo;
       const map = new Map([...nodes.map((n) => [n.id, n.data.component] as const), [id, component] as const]);
       const check = checkConnection((k) => map.get(k), { source: id, sourceHandle: port, target: shaft, targetHandle: null });
       if (check.ok) component = setPort(component, port, shaft);
-      else set({ message: { kind: 'error', text: check.reason } });
+      else refused = check.reason;
     }
     const node = makeNode(component, position, { selected: true });
     const next = [...nodes.map((n) => (n.selected ? { ...n, selected: false } : n)), node];
     commitGraph(ctx, next, get().meta);
+    // (after the commit, which clears the message of the action before)
+    if (refused !== null) set({ message: { kind: 'error', text: refused } });
     return id;
   },
 
@@ -301,9 +317,10 @@ export const createDocumentSlice: SliceCreator<DocumentSlice> = (ctx) => (set, g
   tidyLayout: async () => {
     const doc = get().history.present;
     if (doc.components.length === 0) return;
-    let positions: Positions;
+    clearMessage(ctx);
+    let laid: DrawingLayout;
     try {
-      positions = await ctx.layout(doc);
+      laid = await ctx.layout(doc);
     } catch (e) {
       set({ message: { kind: 'error', text: `The layout failed: ${e instanceof Error ? e.message : String(e)}` } });
       return;
@@ -311,13 +328,15 @@ export const createDocumentSlice: SliceCreator<DocumentSlice> = (ctx) => (set, g
     // The drawing changed meanwhile: its layout is no longer wanted.
     if (get().history.present !== doc) return;
     const nodes = get().nodes.map((n) => {
-      const p = positions[n.id];
+      const p = laid.positions[n.id];
       if (!p) return n;
       const data = { ...n.data };
       delete data.autoPlaced;
       return { ...n, position: { x: p.x, y: p.y }, data };
     });
     commitGraph(ctx, nodes, get().meta);
+    // the wires along ELK's routes, while their nodes stay where it put them (undo and redo keep them)
+    keepRoutes(ctx, laid.routes);
     set({ fitRequest: get().fitRequest + 1 });
   },
 });

@@ -11,17 +11,37 @@ import {
 } from '../../model/document';
 import { documentFileName } from '../../model/files';
 import * as hist from '../../model/history';
-import { needsLayout, withPositions, type Positions } from '../../model/layout';
+import { needsLayout, withPositions, type DrawingLayout } from '../../model/layout';
+import { adoptedRoutes, smallLayout } from '../../model/storedLayout';
+import { NO_ROUTES, parseRoutes, routesText, type WireRoutes } from '../../model/wires';
 import type { DraftDocument, PresetSummary } from '../../model/types';
 import type { EditorContext, EditorStart, SliceCreator, StorageLike } from '../types';
 import { refreshSeverity, scheduleValidation } from './validation';
-import type { Message } from './view';
+import { clearMessage, type Message } from './view';
 
 export const AUTOSAVE_KEY = 'gearspace.editor.document';
 /** The fingerprint of the drawing as last saved (so a reload still knows what is saved). */
 export const SAVED_KEY = 'gearspace.editor.saved';
 /** Prefix of the keys that unreadable autosaves are kept under (with the time they were found). */
 export const UNREADABLE_PREFIX = 'gearspace.editor.unreadable.';
+/**
+ * The wire routes of the last automatic layout (not part of the document: a reload draws the
+ * wires along them again where their nodes have not moved).
+ */
+export const ROUTES_KEY = 'gearspace.editor.routes';
+/** Routes longer than this (as text) are not kept across a reload (a drawing of thousands of wires). */
+const ROUTES_MAX_CHARS = 1_000_000;
+
+/** The routes of a new layout: drawn from now on, and kept for the next start. */
+export function keepRoutes(ctx: EditorContext, wireRoutes: WireRoutes): void {
+  ctx.set({ wireRoutes });
+  try {
+    const text = wireRoutes.size > 0 ? routesText(wireRoutes) : '';
+    ctx.storage?.setItem(ROUTES_KEY, text.length <= ROUTES_MAX_CHARS ? text : '');
+  } catch {
+    // storage full or unavailable: the routes last until the page is closed
+  }
+}
 
 /** An autosave the editor could not read at start: kept aside in storage, never overwritten. */
 export interface UnreadableAutosave {
@@ -74,9 +94,16 @@ export function startFromAutosave(storage: StorageLike | undefined, now: number)
   const graph = documentToGraph(doc);
   const laidOutLater = needsLayout(doc);
   if (laidOutLater) graph.nodes = graph.nodes.map((n) => ({ ...n, hidden: true }));
+  let routes: WireRoutes = NO_ROUTES;
+  try {
+    routes = restored.doc ? parseRoutes(storage?.getItem(ROUTES_KEY) ?? null) : NO_ROUTES;
+  } catch {
+    // storage unavailable
+  }
   return {
     doc,
     graph,
+    routes,
     needsLayout: laidOutLater,
     savedFingerprint: restored.doc ? restored.savedFingerprint : documentFingerprint(doc),
     unreadable: restored.unreadable,
@@ -146,7 +173,13 @@ function markSaved(ctx: EditorContext, doc: DraftDocument): void {
 }
 
 /** Show a loaded document (one undo step), with `message` in the message bar; the requests for the drawing before are dropped. */
-function showLoaded(ctx: EditorContext, doc: DraftDocument, message: Message | null, saved: boolean): void {
+function showLoaded(
+  ctx: EditorContext,
+  doc: DraftDocument,
+  message: Message | null,
+  saved: boolean,
+  wireRoutes: WireRoutes = NO_ROUTES,
+): void {
   const { requests, get, set } = ctx;
   requests.compute.drop();
   requests.expanded.drop();
@@ -162,12 +195,14 @@ function showLoaded(ctx: EditorContext, doc: DraftDocument, message: Message | n
     compute: { status: 'idle' },
     expanded: { status: 'idle' },
     shiftTableAnalysis: { status: 'idle' },
+    shiftTableEditing: false,
     analysis: { status: 'idle' },
     analysisView: { ...get().analysisView, selectedMode: null, marks: null },
     fitRequest: get().fitRequest + 1,
     message,
     pendingInputs: {},
   });
+  keepRoutes(ctx, wireRoutes);
   if (saved) markSaved(ctx, doc);
   refreshSeverity(ctx);
   autosave(ctx, doc);
@@ -185,14 +220,36 @@ function openDocument(ctx: EditorContext, doc: DraftDocument, message: Message |
   const run = ctx.requests.load.start();
   if (!needsLayout(doc)) {
     showLoaded(ctx, doc, message, saved);
+    adoptLayoutRoutes(ctx, doc);
     return;
   }
   ctx.layout(doc).then(
-    (positions) => {
-      if (run.current) showLoaded(ctx, withPositions(doc, positions), message, saved);
+    (laid) => {
+      if (run.current) showLoaded(ctx, withPositions(doc, laid.positions), message, saved, laid.routes);
     },
     () => {
       if (run.current) showLoaded(ctx, doc, message, saved);
+    },
+  );
+}
+
+/**
+ * A small drawing shown with its own positions (a preset, a file, the autosave) is laid out in
+ * the background as Tidy layout would; when every position that gives is the stored one, its
+ * wires are drawn along that run's routes (the document is not changed: no undo step, nothing
+ * unsaved). Otherwise, or when the drawing changed or another was opened meanwhile, nothing
+ * happens: its wires stay step paths. A large drawing is not laid out (storedLayout.ts).
+ */
+export function adoptLayoutRoutes(ctx: EditorContext, doc: DraftDocument): void {
+  if (!ctx.routesOnOpen || !smallLayout(doc)) return;
+  ctx.layout(doc).then(
+    (laid) => {
+      if (ctx.get().history.present !== doc) return;
+      const routes = adoptedRoutes(doc, laid);
+      if (routes) keepRoutes(ctx, routes);
+    },
+    () => {
+      // no routes: the step paths stay
     },
   );
 }
@@ -201,10 +258,11 @@ function openDocument(ctx: EditorContext, doc: DraftDocument, message: Message |
 export function layOutStart(ctx: EditorContext): void {
   const run = ctx.requests.load.start();
   const initialDoc = ctx.start.doc;
-  const showRestored = (positions: Positions | null) => {
+  const showRestored = (laid: DrawingLayout | null) => {
     if (!run.current || ctx.get().history.present !== initialDoc) return;
-    const doc = positions ? withPositions(initialDoc, positions) : initialDoc;
+    const doc = laid ? withPositions(initialDoc, laid.positions) : initialDoc;
     const graph = documentToGraph(doc);
+    keepRoutes(ctx, laid?.routes ?? NO_ROUTES);
     ctx.set({
       nodes: graph.nodes,
       edges: graph.edges,
@@ -265,6 +323,7 @@ export const createFilesSlice: SliceCreator<FilesSlice> = (ctx) => (set, get) =>
     },
 
     saveDocument: () => {
+      clearMessage(ctx);
       const doc = get().history.present;
       ctx.saveFile(new Blob([serializeDocument(doc)], { type: 'application/json' }), documentFileName(doc.name));
       markSaved(ctx, doc);

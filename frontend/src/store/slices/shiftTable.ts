@@ -42,6 +42,14 @@ export interface ShiftTableAnalysisState extends RequestState {
 
 export interface ShiftTableSlice {
   shiftTableAnalysis: ShiftTableAnalysisState;
+  /**
+   * The table is being edited ("Edit table"): only then are its cells buttons that engage or open an
+   * element, and its names and ✕ fields; otherwise a click anywhere on a row applies the gear. Not part
+   * of the document: a loaded document starts out of it.
+   */
+  shiftTableEditing: boolean;
+
+  setShiftTableEditing: (editing: boolean) => void;
 
   /** Replace the shift table (undefined: none); `mergeKey` merges typing into one undo step. */
   setShiftTable: (table: ShiftTable | undefined, mergeKey?: string) => void;
@@ -49,7 +57,7 @@ export interface ShiftTableSlice {
   setShiftEnds: (ends: { input?: string | undefined; output?: string | undefined }) => void;
   /** Report (or stop reporting) the speed of a further shaft in the analysis (the table's `shafts`). */
   toggleShiftShaft: (shaft: string) => void;
-  /** A new gear at the end (nothing engaged); returns its name. */
+  /** A new gear at the end (nothing engaged), the table in edit mode (its cells to tick); returns its name. */
   addGear: () => string;
   removeGear: (index: number) => void;
   /** Rename a gear: null, or why the name is refused (empty, too long, taken). */
@@ -68,6 +76,9 @@ export interface ShiftTableSlice {
 
 export const createShiftTableSlice: SliceCreator<ShiftTableSlice> = (ctx) => (set, get) => ({
   shiftTableAnalysis: { status: 'idle' },
+  shiftTableEditing: false,
+
+  setShiftTableEditing: (editing) => set({ shiftTableEditing: editing }),
 
   setShiftTable: (table, mergeKey) => {
     const meta = { ...get().meta };
@@ -92,6 +103,7 @@ export const createShiftTableSlice: SliceCreator<ShiftTableSlice> = (ctx) => (se
   addGear: () => {
     const table = addGear(get().meta.shiftTable);
     get().setShiftTable(table);
+    set({ shiftTableEditing: true });
     return table.modes[table.modes.length - 1]?.name ?? '';
   },
 

@@ -74,6 +74,7 @@ export function refusedForPendingInputs(ctx: EditorContext, refusal: string): bo
     message: {
       kind: 'error',
       text: `${refusal}: ${pendingSummary(pending)} is not accepted. Fix it or press its Reset in the inspector (see Problems).`,
+      about: 'pending-inputs',
     },
   });
   return true;
@@ -130,6 +131,8 @@ export const createValidationSlice: SliceCreator<ValidationSlice> = (ctx) => (se
       if (old?.text === input.text && old.message === input.message) return;
       set({ pendingInputs: { ...pending, [key]: input } });
     }
+    // the refusal's cause is gone with the last value not accepted: so is its message
+    if (Object.keys(get().pendingInputs).length === 0 && get().message?.about === 'pending-inputs') set({ message: null });
     refreshSeverity(ctx);
   },
 

@@ -1,17 +1,30 @@
 // The view slice: the results tab and display, the message bar, the panels (persisted under
 // VIEW_KEY) and the canvas's requests to fit the view or center on a component.
 import { parseView, serializeView, VIEW_KEY, type PanelsView, type ResultsView } from '../../model/view';
-import type { SliceCreator, StorageLike } from '../types';
+import type { EditorContext, SliceCreator, StorageLike } from '../types';
 import type { UnreadableAutosave } from './files';
 
 export type ResultsTab = 'state-space' | 'step1' | 'coordinates' | 'shift-table' | 'analysis';
 export type Display = 'symbolic' | 'numeric';
 
+/**
+ * The message bar's message. It belongs to the action that made it: the next action replaces it with
+ * its own or clears it (clearMessage): every change of the document, undo and redo, Compute, Tidy
+ * layout, Save. A message that offers a button stays until it is used or dismissed.
+ */
 export interface Message {
   kind: 'error' | 'info';
   text: string;
   /** A button the message offers (the one action so far: download the autosave kept aside). */
   action?: 'download-unreadable-autosave';
+  /** What it reports, when its cause can go away by itself: values not accepted (gone once none is left). */
+  about?: 'pending-inputs';
+}
+
+/** The next action has come: the message of the one before is cleared (one that offers a button stays). */
+export function clearMessage(ctx: EditorContext): void {
+  const message = ctx.get().message;
+  if (message && message.action === undefined) ctx.set({ message: null });
 }
 
 export interface ViewSlice {
