@@ -81,3 +81,36 @@ def test_shift_table_prints_the_gears_and_modes_is_its_first_name(capsys: pytest
     assert 'first name of shift-table, kept: the same analysis; its --json has the rows under "modes"' in " ".join(
         capsys.readouterr().out.split()
     )
+
+
+def test_study_writes_every_point_and_shows_its_progress(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import pandas as pd
+
+    from gearspace.study import study
+
+    paper = str(EXAMPLES / "paper_fig3.json")
+    out = tmp_path / "k.parquet"
+    args = ["study", paper, "--vary", "k=2500:10000:5:log", "--vary", "J_1=0.1,0.2", "--executor", "serial"]
+    assert main([*args, "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "10/10 points" in err and "10 points to" in err  # the bar's last state, then the summary
+    frame = pd.read_parquet(out)
+    expected = study(paper, ["k=2500:10000:5:log", "J_1=0.1,0.2"], executor="serial").to_dataframe()
+    assert list(frame.columns) == list(expected.columns) and len(frame) == 10
+    assert frame["mode_3_hz"].tolist() == expected["mode_3_hz"].tolist()
+    # CSV, with a DC gain, quietly
+    csv = tmp_path / "k.csv"
+    dc = ["--output", "modes", "--output", "dc_gain=T_engine:n_wheel_L", "-q", "--out", str(csv)]
+    assert main([*args, *dc]) == 0
+    assert capsys.readouterr().err == ""
+    assert any(c.startswith("dc_gain_") for c in pd.read_csv(csv).columns)
+
+
+def test_study_refuses_bad_input_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    paper = str(EXAMPLES / "paper_fig3.json")
+    assert main(["study", paper, "--vary", "k=0:1:3:log", "-q"]) == 1
+    assert "vary[0].start" in capsys.readouterr().err
+    assert main(["study", paper, "--vary", "nothing=1,2", "-q"]) == 1
+    assert "nothing" in capsys.readouterr().err
+    assert main(["study", paper, "--vary", "k=1,2", "--out", str(tmp_path / "x.xlsx")]) == 1
+    assert ".csv or .parquet" in capsys.readouterr().err

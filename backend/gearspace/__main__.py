@@ -1,8 +1,8 @@
 """The command line, ``gearspace`` (or ``python -m gearspace``).
 
 ``gearspace validate FILE``, ``gearspace model FILE``, ``gearspace shift-table FILE`` (its first name, ``gearspace
-modes FILE``, kept), ``gearspace export FILE --format F``, ``gearspace openapi`` and ``gearspace serve``;
-``gearspace --help`` says what each does.
+modes FILE``, kept), ``gearspace export FILE --format F``, ``gearspace study FILE --vary ...``, ``gearspace openapi``
+and ``gearspace serve``; ``gearspace --help`` says what each does.
 """
 
 from __future__ import annotations
@@ -138,6 +138,64 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _study(args: argparse.Namespace) -> int:
+    from .study import StudyError, study
+
+    outputs: list[str | dict[str, dict[str, str]]] = []
+    for spec in args.output or ["modes"]:
+        if spec.startswith("dc_gain="):  # dc_gain=INPUT:OUTPUT
+            pair = spec.removeprefix("dc_gain=").split(":")
+            if len(pair) != 2:
+                print(f"error: --output {spec}: a DC gain is dc_gain=INPUT:OUTPUT", file=sys.stderr)
+                return 1
+            outputs.append({"dc_gain": {"input": pair[0], "output": pair[1]}})
+        else:
+            outputs.append(spec)
+    out = Path(args.out) if args.out else None
+    if out is not None and out.suffix not in (".csv", ".parquet"):
+        print(f"error: --out {out}: the results are written as .csv or .parquet", file=sys.stderr)
+        return 1
+    shown = {"last": -1.0}
+
+    def progress(done: int, total: int) -> None:  # a bar on stderr, at most every 2 %
+        if args.quiet or (done < total and done / max(total, 1) - shown["last"] < 0.02):
+            return
+        shown["last"] = done / max(total, 1)
+        filled = int(30 * done / max(total, 1))
+        end = "\n" if done == total else ""
+        print(f"\r[{'#' * filled}{'.' * (30 - filled)}] {done:,}/{total:,} points", end=end, file=sys.stderr)
+
+    try:
+        result = study(
+            args.file,
+            args.vary,
+            design=args.design,
+            samples=args.samples,
+            seed=args.seed,
+            outputs=outputs,
+            executor=args.executor,
+            progress=progress,
+        )
+    except TopologyError as exc:
+        _print_diagnostics(exc.diagnostics)
+        return 1
+    except StudyError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    frame = result.to_dataframe()
+    failed = int((frame["status"] != "ok").sum()) if "status" in frame else 0
+    if out is None:
+        sys.stdout.write(frame.to_csv(index=False))
+    elif out.suffix == ".csv":
+        frame.to_csv(out, index=False)
+    else:
+        frame.to_parquet(out, index=False)
+    if not args.quiet:
+        where = f" to {out}" if out is not None else ""
+        print(f"{len(frame):,} points{where}" + (f", {failed:,} without a model" if failed else ""), file=sys.stderr)
+    return 0
+
+
 def _openapi(args: argparse.Namespace) -> int:
     from .api import Settings, create_app
 
@@ -224,6 +282,34 @@ def main(argv: Sequence[str] | None = None) -> int:
     exporting.add_argument("--format", "-f", required=True, choices=EXPORT_FORMATS, help="the file's format")
     exporting.add_argument("--output", "-o", help="write it to this file (default: print it; fmu: required)")
     exporting.set_defaults(run=_export)
+    studying = sub.add_parser(
+        "study",
+        help="a parameter study: the modes (or DC gains) at every point of a grid or sample of the symbols' values",
+        description="A parameter study (docs/studies.md): every point computed in batch, one row each.",
+    )
+    studying.add_argument("file")
+    studying.add_argument(
+        "--vary",
+        action="append",
+        required=True,
+        metavar="SYMBOL=START:STOP:COUNT[:log] | SYMBOL=V1,V2,...",
+        help="a varied symbol (repeatable; several make a grid, or the box of a sampled design)",
+    )
+    studying.add_argument(
+        "--output",
+        action="append",
+        metavar="modes | dc_gain=INPUT:OUTPUT",
+        help="what to compute at each point (repeatable; default: modes)",
+    )
+    studying.add_argument("--design", default="grid", choices=("grid", "random", "lhs", "sobol"))
+    studying.add_argument("--samples", type=int, help="points of a sampled design")
+    studying.add_argument("--seed", type=int, help="seed of a sampled design")
+    studying.add_argument(
+        "--executor", choices=("serial", "processes"), help="where the chunks run (default: processes on >1 CPU)"
+    )
+    studying.add_argument("--out", "-o", help="write the results to FILE.csv or FILE.parquet (default: CSV on stdout)")
+    studying.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    studying.set_defaults(run=_study)
     spec = sub.add_parser("openapi", help="print the service's OpenAPI spec (JSON; the defaults of the settings)")
     spec.add_argument("--output", "-o", help="write it to this file")
     spec.set_defaults(run=_openapi)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from os import PathLike
@@ -284,7 +284,13 @@ class Study:
             return None  # its points are computed one by one, each recording its failure
         return build_structure(topology, model, symbols)
 
-    def run(self, executor: ExecutorChoice = None, *, workers: int | None = None) -> StudyResult:
+    def run(
+        self,
+        executor: ExecutorChoice = None,
+        *,
+        workers: int | None = None,
+        progress: Callable[[int, int], None] | None = None,
+    ) -> StudyResult:
         """Compute every point.
 
         Parameters
@@ -296,23 +302,38 @@ class Study:
             every executor.
         workers : int, optional
             The number of processes of ``"processes"``.
+        progress : callable, optional
+            Called as ``progress(points_done, points_total)`` when a chunk has finished (in this process, in the
+            chunks' order), and once at the start with 0.
 
         Returns
         -------
         StudyResult
         """
         tasks = self.plan()
+        total = sum(len(t.index) for t in tasks)
+        done = 0
+
+        def finished(chunk: ChunkResult, task: ChunkTask) -> ChunkResult:
+            nonlocal done
+            done += len(task.index)
+            if progress is not None:
+                progress(done, total)
+            return chunk
+
+        if progress is not None:
+            progress(0, total)
         cpus = os.cpu_count() or 1
         if executor is None:
             executor = "processes" if cpus > 1 and len(tasks) > 1 else "serial"
         if executor == "serial":
-            chunks = [evaluate_chunk(t) for t in tasks]
+            chunks = [finished(evaluate_chunk(t), t) for t in tasks]
         elif executor == "processes":
             with ProcessPoolExecutor(max_workers=min(workers or cpus, max(1, len(tasks)))) as pool:
-                chunks = list(pool.map(evaluate_chunk, tasks))
+                chunks = [finished(c, t) for c, t in zip(pool.map(evaluate_chunk, tasks), tasks, strict=True)]
         elif isinstance(executor, Executor):
             futures = [executor.submit(evaluate_chunk, t) for t in tasks]
-            chunks = [f.result() for f in futures]
+            chunks = [finished(f.result(), t) for f, t in zip(futures, tasks, strict=True)]
         else:
             raise StudyError("executor", f"the executor is 'serial', 'processes' or an Executor, not {executor!r}")
         return StudyResult.gather(self, chunks)
@@ -530,6 +551,7 @@ def study(
     workers: int | None = None,
     chunk_size: int = DEFAULT_CHUNK_SIZE,
     track: bool = True,
+    progress: Callable[[int, int], None] | None = None,
 ) -> StudyResult:
     """Run a parameter study: ``Study(...).run(executor)``.
 
@@ -555,6 +577,8 @@ def study(
         Points per batch chunk.
     track : bool
         Follow the modes by shape on a grid.
+    progress : callable, optional
+        ``progress(points_done, points_total)`` as chunks finish (:meth:`Study.run`).
 
     Returns
     -------
@@ -576,4 +600,4 @@ def study(
     """
     return Study(
         document, vary, design=design, samples=samples, seed=seed, outputs=outputs, chunk_size=chunk_size, track=track
-    ).run(executor, workers=workers)
+    ).run(executor, workers=workers, progress=progress)
