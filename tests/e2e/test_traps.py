@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-from playwright.sync_api import FloatRect, Locator, Page, expect
+from playwright.sync_api import FilePayload, FloatRect, Locator, Page, expect
 
 from tests.e2e import editor as ed
 from tests.live import Server
@@ -285,3 +285,21 @@ def test_the_exported_python_control_script_prints_a_summary_when_run(page: Page
         check=False,
     )
     assert (imported.returncode, imported.stdout, imported.stderr) == (0, "", "")
+
+
+def test_in_the_full_results_view_the_message_leaves_the_tabs_visible(page: Page) -> None:
+    """With the canvas hidden, a message takes its own row: it must not cover the results' tabs."""
+    page.set_viewport_size({"width": 1440, "height": 900})
+    ed.load_preset(page, "paper_fig3")
+    ed.compute(page)
+    page.get_by_role("button", name="Full height").click()
+    payload: FilePayload = {"name": "again.json", "mimeType": "application/json", "buffer": b"{}"}
+    page.get_by_test_id("open-file").set_input_files(files=[payload])
+    message = page.get_by_test_id("message")
+    expect(message).to_be_visible()
+    tab = page.get_by_role("tab", name="Analysis")
+    box, tab_box = message.bounding_box(), tab.bounding_box()
+    assert box is not None and tab_box is not None
+    assert box["y"] + box["height"] <= tab_box["y"] + 1, (box, tab_box)  # above the tabs, not over them
+    tab.click()  # and they still take a click
+    expect(tab).to_have_attribute("aria-selected", "true")
